@@ -1,0 +1,34 @@
+# blobtrack -- top-level Makefile. `make demo` and `make test` work on a fresh Debian 12 machine.
+SHELL := /bin/bash
+VENV  := .venv
+PY    := $(VENV)/bin/python
+STAMP := build/.setup-stamp
+APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
+                device-tree-compiler make python3-venv python3-dev g++
+PYTEST_ARGS ?=
+JOBS ?= 2
+
+.PHONY: setup demo test lint clean campaign bench help
+
+help:
+	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
+	@echo "make test   - run the whole test suite"
+	@echo "make setup  - install Debian packages and the Python environment (idempotent)"
+
+$(STAMP): host/pyproject.toml scripts/setup.sh
+	@bash scripts/setup.sh "$(APT_PACKAGES)"
+	@mkdir -p build && touch $@
+
+setup: $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/blobtrack demo --frames 3
+
+test: $(STAMP)
+	$(PY) -m pytest -n $(JOBS) --dist loadgroup $(PYTEST_ARGS) tests
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check host tests
+
+clean:
+	rm -rf build

@@ -1,0 +1,173 @@
+# SPDX-License-Identifier: MIT
+"""The ``blobtrack`` command line."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from . import __version__
+from .images import CLASSES, ImageFormatError, generate, read_image, write_pgm
+from .model import Config
+from .report import frame_record, print_region_table, write_report
+
+
+def _parse_roi(_ctx, _param, value: str | None):
+    if value is None:
+        return None
+    try:
+        parts = tuple(int(v) for v in value.split(","))
+    except ValueError:
+        raise click.BadParameter(f"{value!r} is not four integers x0,y0,x1,y1") from None
+    if len(parts) != 4:
+        raise click.BadParameter(f"{value!r} has {len(parts)} values, need x0,y0,x1,y1")
+    x0, y0, x1, y1 = parts
+    if min(parts) < 0 or x1 < x0 or y1 < y0:
+        raise click.BadParameter(f"{value!r} must satisfy 0 <= x0 <= x1 and 0 <= y0 <= y1")
+    return parts
+
+
+def frame_options(fn):
+    """Options shared by every engine's ``run`` command."""
+    opts = [
+        click.argument("images", nargs=-1, required=True, type=click.Path(dir_okay=False)),
+        click.option("--threshold", "-t", type=click.IntRange(0, 255), default=128, show_default=True,
+                     help="Foreground is every pixel >= threshold."),
+        click.option("--weight", type=click.Choice(["value", "offset"]), default="value", show_default=True,
+                     help="Weight w = I (value) or w = I - threshold (offset)."),
+        click.option("--min-count", type=click.IntRange(0), default=1, show_default=True),
+        click.option("--max-count", type=click.IntRange(0), default=None, help="Default: no upper bound."),
+        click.option("--roi", callback=_parse_roi, default=None, metavar="x0,y0,x1,y1",
+                     help="Keep regions whose bounding box meets this rectangle (inclusive)."),
+        click.option("--json", "json_out", type=click.Path(dir_okay=False), default=None,
+                     help="Write the frames to this JSON file."),
+    ]
+    for opt in reversed(opts):
+        fn = opt(fn)
+    return fn
+
+
+def make_config(threshold, weight, min_count, max_count, roi) -> Config:
+    try:
+        return Config(threshold=threshold, weight=weight, min_count=min_count, max_count=max_count, roi=roi)
+    except ValueError as exc:
+        raise click.UsageError(str(exc)) from None
+
+
+def load_images(paths):
+    out = []
+    for p in paths:
+        try:
+            out.append((p, read_image(p)))
+        except ImageFormatError as exc:
+            raise click.ClickException(str(exc)) from None
+    return out
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="blobtrack")
+def main() -> None:
+    """blobtrack: BLOB tracking on the Zynq-7020 -- host tools, golden model and simulations."""
+
+
+@main.group()
+def images() -> None:
+    """Generate test images (PGM)."""
+
+
+@images.command("generate")
+@click.argument("kind", type=click.Choice(CLASSES))
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--count", type=click.IntRange(1), default=1, show_default=True, help="Images (seeds seed..seed+count-1).")
+@click.option("--width", type=click.IntRange(1), default=None)
+@click.option("--height", type=click.IntRange(1), default=None)
+@click.option("--name", default=None, help="Adversarial: only this shape.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=".", show_default=True)
+def images_generate(kind, seed, count, width, height, name, out_dir) -> None:
+    """Write images of one corpus class; prints each file with its suggested threshold."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    for s in range(seed, seed + count):
+        try:
+            scenes = generate(kind, s, width, height, name)
+        except KeyError as exc:
+            raise click.UsageError(str(exc.args[0])) from None
+        for sc in scenes:
+            path = out / f"{sc.name}.pgm"
+            write_pgm(path, sc.image)
+            click.echo(f"{path}\tthreshold={sc.threshold}")
+        if kind == "adversarial":
+            break
+
+
+@main.group()
+def model() -> None:
+    """The golden model (scipy/numpy)."""
+
+
+@model.command("run")
+@frame_options
+def model_run(images, threshold, weight, min_count, max_count, roi, json_out) -> None:
+    """Label IMAGES with the golden model and report their regions."""
+    from .model import run_frame
+
+    cfg = make_config(threshold, weight, min_count, max_count, roi)
+    frames = [frame_record(path, run_frame(img, cfg)) for path, img in load_images(images)]
+    emit(frames, json_out)
+
+
+def emit(frames: list[dict], json_out: str | None) -> None:
+    if json_out:
+        write_report(json_out, frames)
+    else:
+        for fr in frames:
+            print_region_table(fr)
+
+
+@main.group()
+def rtl() -> None:
+    """Run the VHDL core in simulation."""
+
+
+@rtl.command("run")
+@frame_options
+@click.option("--engine", type=click.Choice(["ghdl"]), default="ghdl", show_default=True)
+@click.option("--hblank", type=click.IntRange(1), default=1, show_default=True, help="Line blanking, clocks.")
+@click.option("--vblank", type=click.IntRange(1), default=1, show_default=True, help="Frame blanking, clocks.")
+@click.option("--dv-delay", type=click.IntRange(0), default=0, show_default=True,
+              help="Clocks from line valid to the first data valid.")
+@click.option("--dv-skip", is_flag=True, help="Data valid low every second clock.")
+@click.option("--stall-prob", type=click.FloatRange(0.0, 0.95), default=0.0, show_default=True,
+              help="Probability of a random data-valid stall per clock.")
+@click.option("--seed", type=int, default=1, show_default=True)
+def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engine, hblank, vblank,
+            dv_delay, dv_skip, stall_prob, seed) -> None:
+    """Stream IMAGES back to back through the simulated core and report their regions."""
+    from .rtl import CameraTiming, SimulationError, run_ghdl
+
+    cfg = make_config(threshold, weight, min_count, max_count, roi)
+    loaded = load_images(images)
+    timing = CameraTiming(hblank=hblank, vblank=vblank, dv_delay=dv_delay, dv_skip=dv_skip,
+                          stall_prob=stall_prob, seed=seed)
+    try:
+        results = run_ghdl([img for _, img in loaded], cfg, timing)
+    except SimulationError as exc:
+        raise click.ClickException(str(exc)) from None
+    frames = [frame_record(path, res) for (path, _), res in zip(loaded, results)]
+    emit(frames, json_out)
+
+
+@main.command()
+@click.option("--frames", type=click.IntRange(1), default=1, show_default=True)
+@click.option("--seed", type=int, default=7, show_default=True)
+def demo(frames, seed) -> None:
+    """Generate an LED scene, find its spots and compare them with the ground truth."""
+    from .demo import run_demo
+
+    sys.exit(run_demo(frames=frames, seed=seed))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,86 @@
+# SPDX-License-Identifier: MIT
+"""The command line: every command has --help, bad input gives one line and a non-zero exit."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from blobtrack.cli import main
+from blobtrack.images import write_pgm
+from blobtrack.model import Config, run_frame
+from tests.conftest import assert_same_regions
+
+COMMANDS = [[], ["images"], ["images", "generate"], ["model"], ["model", "run"], ["rtl"], ["rtl", "run"], ["demo"]]
+
+
+@pytest.mark.parametrize("cmd", COMMANDS, ids=lambda c: " ".join(c) or "top")
+def test_every_command_has_help(cmd):
+    res = CliRunner().invoke(main, cmd + ["--help"])
+    assert res.exit_code == 0 and "Usage:" in res.output
+
+
+def test_console_script_is_installed():
+    out = subprocess.run([sys.executable, "-m", "blobtrack.cli", "--version"], capture_output=True, text=True)
+    assert out.returncode == 0 and "blobtrack" in out.stdout
+
+
+def test_generate_then_model_run_writes_schema(tmp_path):
+    r = CliRunner().invoke(main, ["images", "generate", "noise", "--width", "30", "--height", "20",
+                                  "--seed", "3", "--count", "2", "--out", str(tmp_path)])
+    assert r.exit_code == 0, r.output
+    files = sorted(tmp_path.glob("*.pgm"))
+    assert len(files) == 2
+    out = tmp_path / "o.json"
+    r = CliRunner().invoke(main, ["model", "run", *map(str, files), "-t", "100", "--weight", "offset",
+                                  "--min-count", "2", "--roi", "0,0,15,19", "--json", str(out)])
+    assert r.exit_code == 0, r.output
+    data = json.loads(out.read_text())
+    assert [f["image"] for f in data["frames"]] == [str(f) for f in files]
+    from blobtrack.images import read_pgm
+    for f in data["frames"]:
+        assert (f["width"], f["height"], f["threshold"]) == (30, 20, 100)
+        want = run_frame(read_pgm(f["image"]), Config(100, "offset", 2, None, (0, 0, 15, 19)))
+        assert_same_regions(f["regions"], want.regions)
+        assert f["status"]["dropped_by_filter"] == want.dropped
+
+
+def test_model_run_prints_table(tmp_path):
+    img = np.zeros((5, 6), np.uint8)
+    img[1:3, 1:3] = 200
+    write_pgm(tmp_path / "a.pgm", img)
+    r = CliRunner().invoke(main, ["model", "run", str(tmp_path / "a.pgm")])
+    assert r.exit_code == 0 and "1 regions" in r.output and "1.500" in r.output
+
+
+@pytest.mark.parametrize("args,msg", [
+    (["model", "run", "nope.pgm"], "cannot read"),
+    (["model", "run", "IMG", "-t", "300"], "300"),
+    (["model", "run", "IMG", "--roi", "1,2,3"], "x0,y0,x1,y1"),
+    (["model", "run", "IMG", "--roi", "a,b,c,d"], "four integers"),
+    (["model", "run", "IMG", "--roi", "5,0,2,3"], "x0 <= x1"),
+    (["model", "run", "IMG", "--min-count", "5", "--max-count", "2"], "max_count"),
+    (["model", "run", "BAD"], "not a binary PGM"),
+    (["model", "run"], "Missing argument"),
+    (["images", "generate", "bogus"], "bogus"),
+])
+def test_bad_input_gives_one_line_and_nonzero_exit(tmp_path, args, msg):
+    write_pgm(tmp_path / "ok.pgm", np.zeros((2, 2), np.uint8))
+    (tmp_path / "bad.pgm").write_text("hello")
+    args = [str(tmp_path / "ok.pgm") if a == "IMG" else str(tmp_path / "bad.pgm") if a == "BAD" else a for a in args]
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", *args], capture_output=True, text=True,
+                         cwd=tmp_path)
+    assert res.returncode != 0
+    assert msg in res.stderr
+    assert "Traceback" not in res.stderr
+
+
+def test_demo_prints_region_table_against_truth():
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "1"], capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    assert "truth_x" in res.stdout and "worst weighted-centre error" in res.stdout
+    worst = float(res.stdout.strip().split()[-2])
+    assert worst < 0.5

@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+import collections
+
+import numpy as np
+import pytest
+
+from blobtrack.model import RAW_FEATURES, region_key
+
+
+def multiset(regions) -> collections.Counter:
+    return collections.Counter(region_key(r) for r in regions)
+
+
+def assert_same_regions(got, want, context: str = "") -> None:
+    """Compare region lists as multisets of raw-feature tuples, with a readable difference."""
+    g, w = multiset(got), multiset(want)
+    if g == w:
+        return
+    extra, missing = list((g - w).elements())[:5], list((w - g).elements())[:5]
+    lines = [f"{context}: {len(got)} regions, expected {len(want)}"]
+    for t in missing:
+        lines.append("  missing  " + str(dict(zip(RAW_FEATURES, t))))
+    for t in extra:
+        lines.append("  extra    " + str(dict(zip(RAW_FEATURES, t))))
+    pytest.fail("\n".join(lines))
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(12345)
