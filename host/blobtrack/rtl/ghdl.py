@@ -1,0 +1,205 @@
+# SPDX-License-Identifier: MIT
+"""GHDL engine: compile the core and its testbench once (cached), run image lists through it."""
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..images import write_pgm
+from ..model import RAW_FEATURES, Config
+from ..model.golden import FrameResult
+
+ROOT = Path(__file__).resolve().parents[3]
+RTL_FILES = [
+    "pl/rtl/core/bt_core_pkg.vhd",
+    "pl/rtl/common/bt_fifo.vhd",
+    "pl/rtl/common/bt_ram_sdp.vhd",
+    "pl/rtl/common/bt_ram_tdp.vhd",
+    "pl/rtl/core/bt_preproc.vhd",
+    "pl/rtl/core/bt_first_pass.vhd",
+    "pl/rtl/core/bt_calc_features.vhd",
+    "pl/rtl/core/bt_join_features.vhd",
+    "pl/rtl/core/bt_track_regions.vhd",
+    "pl/rtl/core/bt_linked_labels.vhd",
+    "pl/rtl/core/bt_merge_features.vhd",
+    "pl/rtl/core/bt_basic_filter.vhd",
+    "pl/rtl/core/bt_core.vhd",
+]
+SIM_FILES = ["pl/sim/bt_sim_pkg.vhd", "pl/sim/bt_tb_core.vhd"]
+FLAG_NAMES = ("pool_exhausted", "join_overflow", "too_large", "truncated", "line_length", "no_lines", "merged")
+
+
+class SimulationError(RuntimeError):
+    """The simulation failed: a checker fired, the tools are missing, or it timed out."""
+
+
+@dataclass(frozen=True)
+class CameraTiming:
+    hblank: int = 1
+    vblank: int = 1
+    dv_delay: int = 0
+    dv_skip: bool = False
+    fv_pad: int = 0
+    stall_prob: float = 0.0
+    seed: int = 1
+
+
+@dataclass(frozen=True)
+class CoreSize:
+    """Synthesis-time parameters of the core (defaults follow thesis equations 3.25-3.27)."""
+
+    max_width: int
+    max_height: int
+    labels: int | None = None
+    join_depth: int | None = None
+
+    @property
+    def n_labels(self) -> int:
+        return self.labels or max(self.max_width // 2, 128)
+
+    @property
+    def n_join(self) -> int:
+        return self.join_depth or max(self.max_width // 8, 32)
+
+
+@dataclass
+class RtlFrame(FrameResult):
+    status_raw: dict = field(default_factory=dict)
+    latencies: list[int] = field(default_factory=list)
+
+    @property
+    def status(self) -> dict:
+        return self.status_raw
+
+
+def build_dir() -> Path:
+    return Path(os.environ.get("BLOBTRACK_BUILD", ROOT / "build"))
+
+
+def compile_tb() -> Path:
+    """Analyse and elaborate the testbench; the result is cached by a hash of the sources."""
+    if shutil.which("ghdl") is None:
+        raise SimulationError("ghdl is not installed (run `make setup`)")
+    files = [ROOT / f for f in RTL_FILES + SIM_FILES]
+    h = hashlib.sha256()
+    for f in files:
+        h.update(f.read_bytes())
+    work = build_dir() / "ghdl" / h.hexdigest()[:16]
+    exe = work / "bt_tb_core"
+    if exe.exists():
+        return exe
+    build_dir().mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix="ghdl-", dir=build_dir()))
+    try:
+        for f in files:
+            _run(["ghdl", "-a", "--std=08", f"--workdir={tmp}", str(f)], tmp)
+        _run(["ghdl", "-e", "--std=08", f"--workdir={tmp}", "-o", str(tmp / "bt_tb_core"), "bt_tb_core"], tmp)
+        work.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            tmp.rename(work)
+        except OSError:  # another process won the race
+            shutil.rmtree(tmp, ignore_errors=True)
+    finally:
+        if tmp.exists() and tmp != work:
+            shutil.rmtree(tmp, ignore_errors=True)
+    return exe
+
+
+def _run(cmd: list[str], cwd: Path, timeout: float | None = None) -> subprocess.CompletedProcess:
+    try:
+        res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise SimulationError(f"{cmd[0]} timed out after {timeout} s") from None
+    if res.returncode != 0:
+        msg = (res.stderr + res.stdout).strip().splitlines()
+        failures = [m for m in msg if "failure" in m or "error" in m.lower()] or msg[-5:]
+        raise SimulationError(f"{Path(cmd[0]).name} failed: " + " | ".join(failures[:5]))
+    return res
+
+
+def _signed64(v: int) -> int:
+    return v - (1 << 64) if v >= 1 << 63 else v
+
+
+def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
+             size: CoreSize | None = None, commands: list[str] | None = None, check: bool = True,
+             labelmap: Path | None = None, timeout: float = 3600.0) -> list[RtlFrame]:
+    """Stream images back to back through the simulated core; one result per frame.
+
+    ``commands`` may replace the plain frame list with camera commands (``frame``, ``trunc R B``,
+    ``ragged``, ``empty``), one per image (``empty`` takes no image: pass None there).
+    """
+    shapes = [im.shape for im in images if im is not None]
+    if size is None:
+        size = CoreSize(max(3, max(w for _, w in shapes)) if shapes else 3,
+                        max(1, max(h for h, _ in shapes)) if shapes else 1)
+    exe = compile_tb()
+    run_root = build_dir() / "runs"
+    run_root.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=run_root) as d:
+        d = Path(d)
+        lines = []
+        for i, im in enumerate(images):
+            cmd = commands[i] if commands else "frame"
+            if cmd == "empty":
+                lines.append("empty")
+                continue
+            p = d / f"f{i}.pgm"
+            write_pgm(p, np.ascontiguousarray(im, dtype=np.uint8))
+            word, *args = cmd.split()
+            lines.append(" ".join([word, str(p), *args]))
+        (d / "frames.lst").write_text("\n".join(lines) + "\n")
+        roi = cfg.roi or (0, 0, 65535, 65535)
+        gen = {
+            "LIST_FILE": str(d / "frames.lst"), "OUT_FILE": str(d / "out.txt"),
+            "MAX_W": size.max_width, "MAX_H": size.max_height, "LABELS": size.n_labels, "JQ_DEPTH": size.n_join,
+            "THRESHOLD": cfg.threshold, "WEIGHT_OFFS": int(cfg.weight == "offset"), "MIN_COUNT": cfg.min_count,
+            "MAX_COUNT": min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1),
+            "ROI_X0": roi[0], "ROI_Y0": roi[1], "ROI_X1": min(roi[2], 65535), "ROI_Y1": min(roi[3], 65535),
+            "HBLANK": timing.hblank, "VBLANK": timing.vblank, "DV_DELAY": timing.dv_delay,
+            "DV_SKIP": int(timing.dv_skip), "FV_PAD": timing.fv_pad,
+            "STALL_PERMILLE": int(round(timing.stall_prob * 1000)), "SEED": max(1, timing.seed),
+            "CHECK_INV": int(check), "TIMEOUT": int(os.environ.get("BLOBTRACK_SIM_TIMEOUT", 4000000)),
+        }
+        if labelmap is not None:
+            gen["LABELMAP_FILE"] = str(labelmap)
+        _run([str(exe), *[f"-g{k}={v}" for k, v in gen.items()], "--ieee-asserts=disable"], d, timeout)
+        return _parse(d / "out.txt", images, cfg, size)
+
+
+def _parse(path: Path, images, cfg: Config, size: CoreSize) -> list[RtlFrame]:
+    frames = [RtlFrame(width=(im.shape[1] if im is not None else 0), height=(im.shape[0] if im is not None else 0),
+                       config=cfg) for im in images]
+    for line in path.read_text().splitlines():
+        parts = line.split()
+        kind, k = parts[0], int(parts[1])
+        if kind in ("R", "X"):
+            vals = [int(v, 16) for v in parts[3:]]
+            region = dict(zip(RAW_FEATURES, vals))
+            region["min_xmy"] = _signed64(region["min_xmy"])
+            region["max_xmy"] = _signed64(region["max_xmy"])
+            if kind == "R":
+                frames[k].regions.append(region)
+                frames[k].latencies.append(int(parts[2]))
+            else:
+                frames[k].dropped += 1
+        elif kind == "D":
+            lat, regions, dropped, flags, mj, mf, mr, ml, dur = map(int, parts[2:11])
+            st = {"regions": regions, "dropped_by_filter": dropped,
+                  "overflow": bool(flags & 0b11),
+                  **{name: bool(flags >> i & 1) for i, name in enumerate(FLAG_NAMES)},
+                  "max_join_queue": mj, "max_finished_queue": mf, "max_round_robin": mr, "max_labels": ml,
+                  "frame_done_latency": lat, "frame_clocks": dur, "labels": size.n_labels,
+                  "join_queue_depth": size.n_join}
+            frames[k].status_raw = st
+    missing = [i for i, f in enumerate(frames) if not f.status_raw]
+    if missing:
+        raise SimulationError(f"no frame-done strobe for frames {missing}")
+    return frames

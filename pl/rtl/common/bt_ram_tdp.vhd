@@ -1,0 +1,47 @@
+-- SPDX-License-Identifier: MIT
+-- bt_ram_tdp: true dual-port RAM, both ports read and write, one clock.
+-- Both ports live in one clocked process so that GHDL infers one RAM with two
+-- write ports (a shared variable written from two processes crashes GHDL 2.0's
+-- synthesis). Reads return the data held before a write in the same clock.
+-- Writing one address from both ports in the same clock is not allowed.
+-- Doc: docs/pl/common.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+
+entity bt_ram_tdp is
+  generic (
+    WIDTH_G : positive := 8;
+    DEPTH_G : positive := 16
+  );
+  port (
+    Clk    : in  std_logic;
+    A_Addr : in  natural range 0 to DEPTH_G - 1;
+    A_We   : in  std_logic;
+    A_Wr   : in  std_logic_vector(WIDTH_G - 1 downto 0);
+    A_Rd   : out std_logic_vector(WIDTH_G - 1 downto 0);
+    B_Addr : in  natural range 0 to DEPTH_G - 1;
+    B_We   : in  std_logic;
+    B_Wr   : in  std_logic_vector(WIDTH_G - 1 downto 0);
+    B_Rd   : out std_logic_vector(WIDTH_G - 1 downto 0)
+  );
+end entity;
+
+architecture rtl of bt_ram_tdp is
+  type mem_t is array (0 to DEPTH_G - 1) of std_logic_vector(WIDTH_G - 1 downto 0);
+  signal mem : mem_t := (others => (others => '0'));
+begin
+  p_ram : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      A_Rd <= mem(A_Addr);
+      B_Rd <= mem(B_Addr);
+      if A_We = '1' then
+        mem(A_Addr) <= A_Wr;
+      end if;
+      if B_We = '1' then
+        mem(B_Addr) <= B_Wr;
+      end if;
+    end if;
+  end process;
+end architecture;

@@ -1,0 +1,182 @@
+-- SPDX-License-Identifier: MIT
+-- bt_core: single-pass streaming BLOB extraction, three pixels per clock.
+-- Camera stream in (frame/line/data valid, 3 x 8-bit pixels, no back-pressure),
+-- one finished region per strobe out as soon as it can no longer grow, and a
+-- frame-done strobe with the frame's status after its last region.
+--   bt_preproc -> bt_first_pass -> bt_calc_features -> bt_join_features
+--        (line cache)     | join queue                      | records
+--                         v                                 v
+--   bt_track_regions -> finished queue -> bt_linked_labels -> bt_merge_features -> bt_basic_filter
+-- Sizes follow thesis equations 3.25-3.27 by default; the finished and
+-- round-robin queues hold every label, so they cannot overflow. A frame whose
+-- join queue or label pool ran out carries an overflow flag; no state is left
+-- behind for the next frame.
+-- Doc: docs/pl/core.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+
+entity bt_core is
+  generic (
+    MAX_W_G    : positive := 1023;
+    MAX_H_G    : positive := 1024;
+    LABELS_G   : positive := 512;    -- max(MAX_W/2, 128), eq. 3.25
+    JQ_DEPTH_G : positive := 128;    -- max(MAX_W/8, 32), eq. 3.27
+    FRAMES_G   : positive := 16;     -- frames in flight with their own status
+    FEATURES_G : feat_enable_t := FEAT_ALL_C
+  );
+  port (
+    Clk            : in  std_logic;
+    Rst            : in  std_logic;
+    In_FrameValid  : in  std_logic;
+    In_LineValid   : in  std_logic;
+    In_DataValid   : in  std_logic;
+    In_Data        : in  std_logic_vector(23 downto 0);  -- pixel x = 3g + i in bits 8i+7..8i
+    In_Keep        : in  std_logic_vector(2 downto 0);   -- real pixels of the beat (last beat of a line)
+    Cfg_Enable     : in  std_logic;
+    Cfg_Threshold  : in  unsigned(7 downto 0);
+    Cfg_WeightOffs : in  std_logic;                      -- '1': w = I - threshold, '0': w = I
+    Cfg_MinCount   : in  unsigned(31 downto 0);
+    Cfg_MaxCount   : in  unsigned(31 downto 0);
+    Cfg_RoiX0      : in  unsigned(15 downto 0);
+    Cfg_RoiY0      : in  unsigned(15 downto 0);
+    Cfg_RoiX1      : in  unsigned(15 downto 0);
+    Cfg_RoiY1      : in  unsigned(15 downto 0);
+    Out_Valid      : out std_logic;
+    Out_Dropped    : out std_logic;
+    Out_Feat       : out feat_t;
+    Out_FrameDone  : out std_logic;
+    Out_Status     : out frame_status_t;
+    -- observation for testbenches (left open in synthesis)
+    Dbg_LL         : out ll_debug_t;
+    Dbg_Slot       : out slot_t;          -- first-pass output (labels)
+    Dbg_QueueFull  : out std_logic        -- a queue that must never fill did
+  );
+end entity;
+
+architecture rtl of bt_core is
+  constant WD_C  : feat_widths_t := feat_widths(MAX_W_G, MAX_H_G, FEATURES_G);
+  constant FB_C  : positive := feat_bits(WD_C);
+  constant LW_C  : positive := bits_for(LABELS_G);
+  constant GMAX_C : positive := (MAX_W_G + 2) / 3;
+
+  signal slot1, slot2, slot5, slot7 : slot_t;
+  signal feat5 : feat_t;
+  signal frame_start, track : std_logic;
+  signal lc_rden, lc_preload, lc_nextvalid : std_logic;
+  signal lc_rdaddr : natural range 0 to GMAX_C - 1;
+  signal pool_valid, pool_pop : std_logic;
+  signal pool_label : label_t;
+  signal pool_inuse : unsigned(15 downto 0);
+  signal jq_push, jq_valid, jq_pop, jq_full : std_logic;
+  signal jq_din, jq_dout : std_logic_vector(31 downto 0);
+  signal jq_level : unsigned(15 downto 0);
+  signal fq_push, fq_valid, fq_pop, fq_full : std_logic;
+  signal fq_label_in : label_t;
+  signal fq_dout : std_logic_vector(LW_C - 1 downto 0);
+  signal fq_level, rr_level : unsigned(15 downto 0);
+  signal fa_we : std_logic;
+  signal fa_addr, fb_addr : natural range 0 to LABELS_G;
+  signal fa_wr, fa_rd, fb_wr, fb_rd : std_logic_vector(FB_C - 1 downto 0);
+  signal fb_we : std_logic;
+  signal mc_cmd : mcmd_t;
+  signal mc_label : label_t;
+  signal m_region, m_frame : std_logic;
+  signal m_feat : feat_t;
+  signal cfg_push, cfg_full, cfg_valid, st_push, st_full, st_valid, frame_pop : std_logic;
+  signal cfg_din, cfg_dout : std_logic_vector(127 downto 0);
+  signal st_din, st_dout : std_logic_vector(6 downto 0);
+  signal head_cfg : filter_cfg_t;
+begin
+  assert LABELS_G >= 2 report "bt_core: LABELS_G must be at least 2" severity failure;
+  assert JQ_DEPTH_G >= 2 report "bt_core: JQ_DEPTH_G must be at least 2" severity failure;
+
+  u_preproc : entity work.bt_preproc
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G)
+    port map (Clk => Clk, Rst => Rst, In_FrameValid => In_FrameValid, In_LineValid => In_LineValid,
+              In_DataValid => In_DataValid, In_Data => In_Data, In_Keep => In_Keep,
+              Cfg_Enable => Cfg_Enable, Cfg_Threshold => Cfg_Threshold, Cfg_WeightOffs => Cfg_WeightOffs,
+              Out_FrameStart => frame_start, In_Track => track, Lc_RdEn => lc_rden, Lc_RdAddr => lc_rdaddr,
+              Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Out_Slot => slot1);
+
+  u_first_pass : entity work.bt_first_pass
+    generic map (MAX_W_G => MAX_W_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G)
+    port map (Clk => Clk, Rst => Rst, In_Slot => slot1, Lc_RdEn => lc_rden, Lc_RdAddr => lc_rdaddr,
+              Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Pool_Valid => pool_valid,
+              Pool_Label => pool_label, Pool_Pop => pool_pop, Jq_Level => jq_level, Jq_Push => jq_push,
+              Jq_Data => jq_din, Out_Slot => slot2);
+
+  u_join_queue : entity work.bt_fifo
+    generic map (WIDTH_G => 32, DEPTH_G => JQ_DEPTH_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => jq_push, In_Data => jq_din, In_Full => jq_full,
+              Out_Valid => jq_valid, Out_Data => jq_dout, Out_Pop => jq_pop, Level => jq_level);
+
+  u_calc : entity work.bt_calc_features
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G)
+    port map (Clk => Clk, Rst => Rst, In_Slot => slot2, Out_Slot => slot5, Out_Feat => feat5);
+
+  u_join_feat : entity work.bt_join_features
+    generic map (LABELS_G => LABELS_G, WIDTHS_G => WD_C)
+    port map (Clk => Clk, Rst => Rst, In_Slot => slot5, In_Feat => feat5, Wr_En => fa_we, Wr_Addr => fa_addr,
+              Wr_Data => fa_wr, Out_Slot => slot7);
+
+  u_feature_ram : entity work.bt_ram_tdp
+    generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
+    port map (Clk => Clk, A_Addr => fa_addr, A_We => fa_we, A_Wr => fa_wr, A_Rd => fa_rd,
+              B_Addr => fb_addr, B_We => fb_we, B_Wr => fb_wr, B_Rd => fb_rd);
+
+  u_track : entity work.bt_track_regions
+    generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, FRAMES_G => FRAMES_G)
+    port map (Clk => Clk, Rst => Rst, In_Slot => slot7, In_NextSlot => slot5, Fin_Push => fq_push,
+              Fin_Label => fq_label_in, Rr_Level => rr_level);
+
+  u_finished_queue : entity work.bt_fifo
+    generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G + FRAMES_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => fq_push,
+              In_Data => std_logic_vector(fq_label_in(LW_C - 1 downto 0)), In_Full => fq_full,
+              Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
+
+  u_linked : entity work.bt_linked_labels
+    generic map (LABELS_G => LABELS_G)
+    port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
+              Fq_Valid => fq_valid, Fq_Label => resize(unsigned(fq_dout), 16), Fq_Pop => fq_pop,
+              Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
+              Mc_Cmd => mc_cmd, Mc_Label => mc_label, Dbg => Dbg_LL);
+
+  u_merge : entity work.bt_merge_features
+    generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C)
+    port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Ram_Addr => fb_addr,
+              Ram_We => fb_we, Ram_Wr => fb_wr, Ram_Rd => fb_rd, Out_Region => m_region, Out_Frame => m_frame,
+              Out_Feat => m_feat);
+
+  -- per-frame queues: the filter configuration (from frame start) and the status flags (from frame end)
+  track    <= not cfg_full;
+  cfg_push <= frame_start and not cfg_full;
+  cfg_din  <= cfg_pack((min_count => Cfg_MinCount, max_count => Cfg_MaxCount, x0 => Cfg_RoiX0, y0 => Cfg_RoiY0,
+                        x1 => Cfg_RoiX1, y1 => Cfg_RoiY1));
+  st_push  <= slot7.fend and slot7.tracked;
+  st_din   <= flags_pack(slot7.flags);
+
+  u_cfg_queue : entity work.bt_fifo
+    generic map (WIDTH_G => 128, DEPTH_G => FRAMES_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => cfg_push, In_Data => cfg_din, In_Full => cfg_full,
+              Out_Valid => cfg_valid, Out_Data => cfg_dout, Out_Pop => frame_pop, Level => open);
+
+  u_status_queue : entity work.bt_fifo
+    generic map (WIDTH_G => 7, DEPTH_G => FRAMES_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => st_push, In_Data => st_din, In_Full => st_full,
+              Out_Valid => st_valid, Out_Data => st_dout, Out_Pop => frame_pop, Level => open);
+
+  head_cfg <= cfg_unpack(cfg_dout);
+
+  u_filter : entity work.bt_basic_filter
+    port map (Clk => Clk, Rst => Rst, In_Region => m_region, In_Frame => m_frame, In_Feat => m_feat,
+              Frame_Cfg => head_cfg, Frame_Flags => flags_unpack(st_dout), Frame_Pop => frame_pop,
+              Lvl_Join => jq_level, Lvl_Fin => fq_level, Lvl_Rr => rr_level, Lvl_Labels => pool_inuse,
+              Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
+              Out_FrameDone => Out_FrameDone, Out_Status => Out_Status);
+
+  Dbg_Slot      <= slot2;
+  Dbg_QueueFull <= (fq_full and fq_push) or (st_full and st_push);
+end architecture;

@@ -1,0 +1,98 @@
+-- SPDX-License-Identifier: MIT
+-- bt_join_features: adds the features of each group to its label's record
+-- (thesis 3.4, join-features). A new label overwrites whatever its record held
+-- (labels are reused); otherwise the record is read, combined and written back,
+-- pipelined over two clocks. When the same label is written in the clock of its
+-- next read, the read returns the old record: the written record is taken from
+-- a bypass register instead.
+-- It owns a simple dual-port copy of the feature RAM (one read, one write per
+-- clock) and mirrors every write to the core's true dual-port feature RAM,
+-- whose other port belongs to bt_merge_features. The merge side only ever
+-- touches labels that are finished, this side only labels still growing, so the
+-- two copies agree on every label this side may read.
+-- Doc: docs/pl/core.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+
+entity bt_join_features is
+  generic (
+    LABELS_G : positive := 512;
+    WIDTHS_G : feat_widths_t
+  );
+  port (
+    Clk      : in  std_logic;
+    Rst      : in  std_logic;
+    In_Slot  : in  slot_t;
+    In_Feat  : in  feat_t;
+    -- write to the merge side's copy
+    Wr_En    : out std_logic;
+    Wr_Addr  : out natural range 0 to LABELS_G;
+    Wr_Data  : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    -- the slot, in the clock its record is written
+    Out_Slot : out slot_t
+  );
+end entity;
+
+architecture rtl of bt_join_features is
+  constant FB_C : positive := feat_bits(WIDTHS_G);
+  signal r_slot    : slot_t := SLOT_NONE_C;
+  signal r_feat    : feat_t := FEAT_ZERO_C;
+  signal last_v    : std_logic := '0';
+  signal last_lab  : label_t := (others => '0');
+  signal last_data : std_logic_vector(FB_C - 1 downto 0) := (others => '0');
+  signal rd_addr, wr_addr_i : natural range 0 to LABELS_G;
+  signal rd_data, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
+  signal we : std_logic;
+begin
+  rd_addr <= to_integer(In_Slot.lab) when In_Slot.lab <= LABELS_G else 0;
+
+  u_ram : entity work.bt_ram_sdp
+    generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
+    port map (Clk => Clk, Wr_En => we, Wr_Addr => wr_addr_i, Wr_Data => wr_data_i,
+              Rd_Addr => rd_addr, Rd_Data => rd_data);
+
+  p_comb : process (all)
+    variable base : std_logic_vector(FB_C - 1 downto 0);
+    variable res  : feat_t;
+  begin
+    if last_v = '1' and last_lab = r_slot.lab then
+      base := last_data;
+    else
+      base := rd_data;
+    end if;
+    if r_slot.is_new = '1' then
+      res := r_feat;
+    else
+      res := feat_merge(feat_unpack(base, WIDTHS_G), r_feat);
+    end if;
+    if r_slot.gvalid = '1' and r_slot.lab /= 0 then
+      we <= '1';
+    else
+      we <= '0';
+    end if;
+    wr_addr_i <= to_integer(r_slot.lab) when r_slot.lab <= LABELS_G else 0;
+    wr_data_i <= feat_pack(res, WIDTHS_G);
+  end process;
+
+  p_reg : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      r_slot    <= In_Slot;
+      r_feat    <= In_Feat;
+      last_v    <= we;
+      last_lab  <= r_slot.lab;
+      last_data <= wr_data_i;
+      if Rst = '1' then
+        r_slot <= SLOT_NONE_C;
+        last_v <= '0';
+      end if;
+    end if;
+  end process;
+
+  Wr_En    <= we;
+  Wr_Addr  <= wr_addr_i;
+  Wr_Data  <= wr_data_i;
+  Out_Slot <= r_slot;
+end architecture;

@@ -1,0 +1,472 @@
+-- SPDX-License-Identifier: MIT
+-- bt_linked_labels: the equivalence handling (thesis 3.3 and 3.4, linked labels).
+-- The disjoint set of labels in use is a doubly linked list per region with a
+-- master pointer in every element, held in a true dual-port RAM; the finished
+-- flag of each master lives in the same word. A Mealy state machine (the states
+-- of thesis figure 3.8) creates subsets for new labels, unites subsets (the
+-- second list is inserted behind the first master), keeps a finished master as
+-- master of a union, removes one of two finished masters, exchanges the master
+-- when a child finishes first, shrinks subsets by their finished labels and
+-- removes a subset when its last label is done. It drives bt_merge_features
+-- (store to buffer A/B, merge, send out) so that features are only ever merged
+-- between two finished labels, into the master, and returns labels to the
+-- free-label pool. Join-queue entries take priority over finished labels.
+-- The free-label pool is a counter of never-used labels plus a queue of
+-- returned ones, so the start-up state takes one clock instead of one per label.
+-- Doc: docs/pl/core.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+
+entity bt_linked_labels is
+  generic (
+    LABELS_G : positive := 512
+  );
+  port (
+    Clk        : in  std_logic;
+    Rst        : in  std_logic;
+    -- join queue: (a, b), b = 0 announces the new label a
+    Jq_Valid   : in  std_logic;
+    Jq_Data    : in  std_logic_vector(31 downto 0);
+    Jq_Pop     : out std_logic;
+    -- finished queue: a finished label, or 0 for a frame's end marker
+    Fq_Valid   : in  std_logic;
+    Fq_Label   : in  label_t;
+    Fq_Pop     : out std_logic;
+    -- free-label pool for the first pass
+    Pool_Valid : out std_logic;
+    Pool_Label : out label_t;
+    Pool_Pop   : in  std_logic;
+    Pool_InUse : out unsigned(15 downto 0);
+    -- merge-features control
+    Mc_Cmd     : out mcmd_t;
+    Mc_Label   : out label_t;
+    Dbg        : out ll_debug_t
+  );
+end entity;
+
+architecture rtl of bt_linked_labels is
+  constant LW_C : positive := bits_for(LABELS_G);
+  constant DW_C : positive := 3 * LW_C + 1;
+
+  type word_t is record
+    nxt, prv, mst : label_t;
+    fin           : std_logic;
+  end record;
+  constant WORD_NONE_C : word_t := ((others => '0'), (others => '0'), (others => '0'), '0');
+
+  function pack(w : word_t) return std_logic_vector is
+  begin
+    return w.fin & std_logic_vector(w.mst(LW_C - 1 downto 0)) & std_logic_vector(w.prv(LW_C - 1 downto 0))
+           & std_logic_vector(w.nxt(LW_C - 1 downto 0));
+  end function;
+
+  function unpack(d : std_logic_vector(DW_C - 1 downto 0)) return word_t is
+    variable w : word_t;
+  begin
+    w.nxt := resize(unsigned(d(LW_C - 1 downto 0)), 16);
+    w.prv := resize(unsigned(d(2 * LW_C - 1 downto LW_C)), 16);
+    w.mst := resize(unsigned(d(3 * LW_C - 1 downto 2 * LW_C)), 16);
+    w.fin := d(DW_C - 1);
+    return w;
+  end function;
+
+  function mk(nxt, prv, mst : label_t; fin : std_logic) return word_t is
+  begin
+    return (nxt => nxt, prv => prv, mst => mst, fin => fin);
+  end function;
+
+  type reg_t is record
+    state      : ll_state_t;
+    ja, jb, f  : label_t;
+    ma, mb     : label_t;     -- masters, then A (kept) and B (joined into A)
+    ea, eb     : word_t;
+    ef, em, en : word_t;
+    m          : label_t;
+    fm         : std_logic;
+    c          : label_t;
+    new_master : label_t;
+    buf_child  : label_t;
+    last_b     : label_t;
+    first_fin  : std_logic;
+    next_new   : natural range 0 to LABELS_G;
+    rel2_v     : std_logic;
+    rel2       : label_t;
+    in_use     : natural range 0 to LABELS_G;
+  end record;
+  constant REG_INIT_C : reg_t := (
+    state => STARTUP_S, ja => (others => '0'), jb => (others => '0'), f => (others => '0'),
+    ma => (others => '0'), mb => (others => '0'), ea => WORD_NONE_C, eb => WORD_NONE_C, ef => WORD_NONE_C,
+    em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
+    new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
+    next_new => 0, rel2_v => '0', rel2 => (others => '0'), in_use => 0);
+  signal r, rin : reg_t := REG_INIT_C;
+
+  signal a_addr, b_addr : natural range 0 to LABELS_G;
+  signal a_we, b_we     : std_logic;
+  signal a_wr, b_wr, a_rd, b_rd : std_logic_vector(DW_C - 1 downto 0);
+  -- returned-label queue
+  signal fl_push, fl_valid, fl_pop, fl_full : std_logic;
+  signal fl_din, fl_dout : std_logic_vector(LW_C - 1 downto 0);
+  signal jq_pop_i, fq_pop_i : std_logic;
+  signal cmd_i : mcmd_t;
+  signal cmd_lab_i : label_t;
+  signal dbg_i : ll_debug_t;
+  signal pool_lab_i : label_t;
+  signal pool_v_i : std_logic;
+begin
+  u_ds_ram : entity work.bt_ram_tdp
+    generic map (WIDTH_G => DW_C, DEPTH_G => LABELS_G + 1)
+    port map (Clk => Clk, A_Addr => a_addr, A_We => a_we, A_Wr => a_wr, A_Rd => a_rd,
+              B_Addr => b_addr, B_We => b_we, B_Wr => b_wr, B_Rd => b_rd);
+
+  u_free_labels : entity work.bt_fifo
+    generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => fl_push, In_Data => fl_din, In_Full => fl_full,
+              Out_Valid => fl_valid, Out_Data => fl_dout, Out_Pop => fl_pop, Level => open);
+
+  -- pool head: a returned label first, else the next never-used one
+  pool_v_i   <= '1' when fl_valid = '1' or r.next_new < LABELS_G else '0';
+  pool_lab_i <= resize(unsigned(fl_dout), 16) when fl_valid = '1' else to_unsigned(r.next_new + 1, 16);
+  fl_pop     <= Pool_Pop and fl_valid;
+
+  p_comb : process (all)
+    variable v        : reg_t;
+    variable aa, ba   : label_t;
+    variable awe, bwe : std_logic;
+    variable aw, bw   : word_t;
+    variable e1, e2, ec, ep : word_t;
+    variable cmd      : mcmd_t;
+    variable cmd_lab  : label_t;
+    variable rel      : std_logic;
+    variable rel_lab  : label_t;
+    variable jpop, fpop, disp : std_logic;
+    variable jq_v, fq_v : std_logic;
+    variable jq_d : std_logic_vector(31 downto 0);
+    variable fq_l : label_t;
+
+    procedure dispatch is
+    begin
+      disp := '1';
+      if jq_v = '1' then
+        jpop := '1';
+        v.ja := resize(unsigned(jq_d(31 downto 16)), 16);
+        v.jb := resize(unsigned(jq_d(15 downto 0)), 16);
+        v.state := CHECK_JOIN_S;
+      elsif fq_v = '1' then
+        fpop := '1';
+        v.f := fq_l;
+        v.state := GET_FINISHED_S;
+      else
+        v.state := IDLE_S;
+      end if;
+    end procedure;
+
+    procedure rd_a(addr : label_t) is
+    begin
+      aa := addr;
+    end procedure;
+
+    procedure rd_b(addr : label_t) is
+    begin
+      ba := addr;
+    end procedure;
+
+    procedure wr_a(addr : label_t; w : word_t) is
+    begin
+      aa := addr; awe := '1'; aw := w;
+    end procedure;
+
+    procedure wr_b(addr : label_t; w : word_t) is
+    begin
+      ba := addr; bwe := '1'; bw := w;
+    end procedure;
+
+    procedure command(c : mcmd_t; l : label_t) is
+    begin
+      cmd := c; cmd_lab := l;
+    end procedure;
+
+    procedure free_label(l : label_t) is
+    begin
+      rel := '1'; rel_lab := l;
+    end procedure;
+  begin
+    -- read the queue heads here, so that they are in the sensitivity list of this process
+    jq_v := Jq_Valid; jq_d := Jq_Data; fq_v := Fq_Valid; fq_l := Fq_Label;
+    v := r;
+    aa := (others => '0'); ba := (others => '0');
+    awe := '0'; bwe := '0';
+    aw := WORD_NONE_C; bw := WORD_NONE_C;
+    cmd := MC_NONE_S; cmd_lab := (others => '0');
+    rel := '0'; rel_lab := (others => '0');
+    jpop := '0'; fpop := '0'; disp := '0';
+    e1 := unpack(a_rd);
+    e2 := unpack(b_rd);
+
+    case r.state is
+      when STARTUP_S =>
+        v.next_new := 0;
+        v.in_use   := 0;
+        dispatch;
+
+      when IDLE_S =>
+        dispatch;
+
+      -- ---------------------------------------------------------- union of subsets
+      when CHECK_JOIN_S =>
+        if r.jb = 0 then
+          wr_a(r.ja, mk((others => '0'), (others => '0'), r.ja, '0'));  -- a new subset of one label
+          dispatch;
+        else
+          rd_a(r.ja);
+          rd_b(r.jb);
+          v.state := CHECK_MASTERS_S;
+        end if;
+
+      when CHECK_MASTERS_S =>
+        if e1.mst = e2.mst then
+          dispatch;  -- already in one subset
+        elsif e1.mst = r.ja and e1.nxt = 0 and e2.mst = r.jb and e2.nxt = 0 then
+          -- two subsets of one element each (figure 3.9)
+          wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin));
+          wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
+          dispatch;
+        else
+          rd_a(e1.mst);
+          rd_b(e2.mst);
+          v.ma := e1.mst;
+          v.mb := e2.mst;
+          v.state := CHECK_MASTER_FLAGS_S;
+        end if;
+
+      when CHECK_MASTER_FLAGS_S =>
+        -- e1, e2: the masters; a finished master is kept (A), the other joins it (B)
+        if e2.fin = '1' and e1.fin = '0' then
+          v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
+        else
+          v.ea := e1; v.eb := e2;
+        end if;
+        if e1.fin = '1' and e2.fin = '1' then
+          command(MC_STORE_A_S, v.mb);   -- B's features into buffer A
+          v.state := JOIN_FIN_MASTERS_S;
+        else
+          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin));
+          v.buf_child := v.ea.nxt;
+          v.state := CORRECT_MASTERS_S;
+        end if;
+
+      when CORRECT_MASTERS_S =>
+        if r.eb.nxt /= 0 then
+          wr_a(r.mb, mk(r.eb.nxt, r.ma, r.ma, '0'));
+          rd_b(r.eb.nxt);
+          v.c := r.eb.nxt;
+          v.new_master := r.ma;
+          v.first_fin := '0';
+          v.state := UPDATE_MASTERS_S;
+        else
+          wr_a(r.mb, mk(r.buf_child, r.ma, r.ma, '0'));
+          if r.buf_child /= 0 then
+            rd_b(r.buf_child);
+            v.last_b := r.mb;
+            v.state := CORRECT_LAST_CHILD_S;
+          else
+            dispatch;
+          end if;
+        end if;
+
+      when JOIN_FIN_MASTERS_S =>
+        -- both masters finished (figure 3.11): B leaves, its children follow A
+        wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1'));
+        rd_b(r.eb.nxt);
+        v.c := r.eb.nxt;
+        v.buf_child := r.ea.nxt;
+        v.new_master := r.ma;
+        v.first_fin := '1';
+        command(MC_STORE_B_S, r.ma);
+        free_label(r.mb);
+        v.state := UPDATE_MASTERS_S;
+
+      when UPDATE_MASTERS_S =>
+        ec := e2;
+        if r.first_fin = '1' then
+          command(MC_MERGE_S, r.new_master);
+          ec.prv := r.new_master;
+        end if;
+        v.first_fin := '0';
+        if ec.nxt /= 0 then
+          wr_a(r.c, mk(ec.nxt, ec.prv, r.new_master, '0'));
+          rd_b(ec.nxt);
+          v.c := ec.nxt;
+        else
+          wr_a(r.c, mk(r.buf_child, ec.prv, r.new_master, '0'));
+          if r.buf_child /= 0 then
+            rd_b(r.buf_child);
+            v.last_b := r.c;
+            v.state := CORRECT_LAST_CHILD_S;
+          else
+            dispatch;
+          end if;
+        end if;
+
+      when CORRECT_LAST_CHILD_S =>
+        wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin));
+        dispatch;
+
+      -- ---------------------------------------------------------- finished labels
+      when GET_FINISHED_S =>
+        if r.f = 0 then
+          command(MC_FRAME_S, (others => '0'));  -- every label of the frame is done
+          dispatch;
+        else
+          rd_a(r.f);
+          command(MC_STORE_A_S, r.f);
+          v.state := CHECK_FINISHED_S;
+        end if;
+
+      when CHECK_FINISHED_S =>
+        v.ef := e1;
+        if e1.mst = r.f and e1.nxt = 0 then
+          command(MC_SEND_S, r.f);       -- a region of one label: done
+          free_label(r.f);
+          dispatch;
+        elsif e1.mst = r.f then
+          wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1'));  -- the master finishes first
+          dispatch;
+        else
+          v.m := e1.mst;
+          rd_a(e1.mst);
+          rd_b(e1.nxt);
+          v.state := CHECK_MASTER_FIN_S;
+        end if;
+
+      when CHECK_MASTER_FIN_S =>
+        v.em := e1;
+        v.en := e2;
+        v.fm := e1.fin;
+        if e1.fin = '1' then
+          command(MC_STORE_B_S, r.m);
+        end if;
+        if r.ef.prv /= r.m then
+          rd_a(r.ef.prv);
+        end if;
+        v.state := CLOSE_GAP_S;
+
+      when CLOSE_GAP_S =>
+        if r.ef.prv = r.m then
+          ep := r.em;
+        else
+          ep := e1;
+        end if;
+        if r.fm = '1' and r.ef.prv = r.m and r.ef.nxt = 0 then
+          -- the last child of a finished master: the region is complete
+          command(MC_MERGE_SEND_S, r.m);
+          free_label(r.f);
+          v.rel2_v := '1';
+          v.rel2 := r.m;
+          dispatch;
+        else
+          wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin));
+          if r.ef.nxt /= 0 then
+            wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin));
+          end if;
+          if r.fm = '1' then
+            command(MC_MERGE_S, r.m);    -- shrink (figure 3.6)
+            free_label(r.f);
+            dispatch;
+          else
+            v.state := CLEAR_ELEMENT_S;  -- master exchange (figures 3.12, 3.13)
+          end if;
+        end if;
+
+      when CLEAR_ELEMENT_S =>
+        wr_a(r.f, mk(r.m, (others => '0'), r.f, '1'));
+        rd_b(r.m);
+        v.state := REPLACE_MASTER_S;
+
+      when REPLACE_MASTER_S =>
+        wr_a(r.m, mk(e2.nxt, r.f, r.f, '0'));
+        if e2.nxt /= 0 then
+          rd_b(e2.nxt);
+          v.c := e2.nxt;
+          v.new_master := r.f;
+          v.buf_child := (others => '0');
+          v.first_fin := '0';
+          v.state := UPDATE_MASTERS_S;
+        else
+          dispatch;
+        end if;
+
+      when others =>  -- unreachable
+        v.state := IDLE_S;
+    end case;
+
+    -- pool bookkeeping
+    if Pool_Pop = '1' and fl_valid = '0' and r.next_new < LABELS_G then
+      v.next_new := r.next_new + 1;
+    end if;
+    fl_push <= '0';
+    fl_din  <= (others => '0');
+    if rel = '1' then
+      fl_push <= '1';
+      fl_din  <= std_logic_vector(rel_lab(LW_C - 1 downto 0));
+    elsif r.rel2_v = '1' then
+      fl_push <= '1';
+      fl_din  <= std_logic_vector(r.rel2(LW_C - 1 downto 0));
+      v.rel2_v := '0';
+    end if;
+    if Pool_Pop = '1' and (rel = '0' and r.rel2_v = '0') then
+      v.in_use := v.in_use + 1;
+    elsif Pool_Pop = '0' and (rel = '1' or r.rel2_v = '1') then
+      v.in_use := v.in_use - 1;
+    end if;
+    if r.state = STARTUP_S then
+      v.in_use := 0;
+    end if;
+
+    a_addr <= to_integer(aa) when aa <= LABELS_G else 0;
+    b_addr <= to_integer(ba) when ba <= LABELS_G else 0;
+    a_we <= awe; b_we <= bwe;
+    a_wr <= pack(aw); b_wr <= pack(bw);
+    jq_pop_i <= jpop;
+    fq_pop_i <= fpop;
+    cmd_i <= cmd;
+    cmd_lab_i <= cmd_lab;
+
+    dbg_i.state <= r.state;
+    dbg_i.dispatch <= disp;
+    dbg_i.alloc <= Pool_Pop;
+    dbg_i.alloc_lab <= pool_lab_i;
+    if rel = '1' then
+      dbg_i.rel <= '1'; dbg_i.rel_lab <= rel_lab;
+    else
+      dbg_i.rel <= r.rel2_v; dbg_i.rel_lab <= r.rel2;
+    end if;
+    dbg_i.a_we <= awe; dbg_i.a_addr <= aa;
+    dbg_i.a_nxt <= aw.nxt; dbg_i.a_prv <= aw.prv; dbg_i.a_mst <= aw.mst; dbg_i.a_fin <= aw.fin;
+    dbg_i.b_we <= bwe; dbg_i.b_addr <= ba;
+    dbg_i.b_nxt <= bw.nxt; dbg_i.b_prv <= bw.prv; dbg_i.b_mst <= bw.mst; dbg_i.b_fin <= bw.fin;
+    dbg_i.in_use <= to_unsigned(r.in_use, 16);
+    rin <= v;
+  end process;
+
+  p_reg : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      r <= rin;
+      if Rst = '1' then
+        r <= REG_INIT_C;
+      end if;
+    end if;
+  end process;
+
+  Jq_Pop     <= jq_pop_i;
+  Fq_Pop     <= fq_pop_i;
+  Pool_Valid <= pool_v_i;
+  Pool_Label <= pool_lab_i;
+  Pool_InUse <= to_unsigned(r.in_use, 16);
+  Mc_Cmd     <= cmd_i;
+  Mc_Label   <= cmd_lab_i;
+  Dbg        <= dbg_i;
+end architecture;

@@ -1,0 +1,99 @@
+-- SPDX-License-Identifier: MIT
+-- bt_merge_features: the second port of the feature RAM (thesis 3.4,
+-- merge-features). Commands from bt_linked_labels, each with a label:
+--   STORE_A  read the label's record into buffer A (in the next clock)
+--   STORE_B  read the label's record; it is buffer B in the next clock
+--   MERGE    (right after STORE_B) write A merged with B to the label
+--   MERGE_SEND  send A merged with B out as a finished region
+--   SEND     send the label's record out
+--   FRAME    send the frame-done marker out
+-- Every output appears two clocks after its command, so outputs keep the
+-- order of their commands. The x-y bias is removed at the output.
+-- Doc: docs/pl/core.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+
+entity bt_merge_features is
+  generic (
+    MAX_H_G  : positive := 1024;
+    LABELS_G : positive := 512;
+    WIDTHS_G : feat_widths_t
+  );
+  port (
+    Clk        : in  std_logic;
+    Rst        : in  std_logic;
+    Mc_Cmd     : in  mcmd_t;
+    Mc_Label   : in  label_t;
+    Ram_Addr   : out natural range 0 to LABELS_G;
+    Ram_We     : out std_logic;
+    Ram_Wr     : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    Ram_Rd     : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    Out_Region : out std_logic;
+    Out_Frame  : out std_logic;
+    Out_Feat   : out feat_t
+  );
+end entity;
+
+architecture rtl of bt_merge_features is
+  type kind_t is (K_NONE, K_SEND, K_DATA, K_FRAME);
+  signal last_cmd  : mcmd_t := MC_NONE_S;
+  signal buf_a     : feat_t := FEAT_ZERO_C;
+  signal s0_kind   : kind_t := K_NONE;
+  signal s0_feat   : feat_t := FEAT_ZERO_C;
+  signal s1_region : std_logic := '0';
+  signal s1_frame  : std_logic := '0';
+  signal s1_feat   : feat_t := FEAT_ZERO_C;
+  signal merged    : feat_t;
+  signal rd_feat   : feat_t;
+begin
+  rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
+  merged  <= feat_merge(buf_a, rd_feat);
+
+  Ram_Addr <= to_integer(Mc_Label) when Mc_Label <= LABELS_G else 0;
+  Ram_We   <= '1' when Mc_Cmd = MC_MERGE_S else '0';
+  Ram_Wr   <= feat_pack(merged, WIDTHS_G);
+
+  p_reg : process (Clk)
+    variable f    : feat_t;
+    variable bias : field_t;
+  begin
+    if rising_edge(Clk) then
+      last_cmd <= Mc_Cmd;
+      if last_cmd = MC_STORE_A_S then
+        buf_a <= rd_feat;
+      end if;
+      -- stage 0: what the command will send
+      case Mc_Cmd is
+        when MC_SEND_S       => s0_kind <= K_SEND;
+        when MC_MERGE_SEND_S => s0_kind <= K_DATA;
+        when MC_FRAME_S      => s0_kind <= K_FRAME;
+        when others          => s0_kind <= K_NONE;
+      end case;
+      s0_feat <= merged;
+      -- stage 1: the output
+      if s0_kind = K_SEND then
+        f := rd_feat;
+      else
+        f := s0_feat;
+      end if;
+      bias := to_unsigned(MAX_H_G - 1, FW_C);
+      f.min_xmy := f.min_xmy - bias;
+      f.max_xmy := f.max_xmy - bias;
+      s1_feat   <= f;
+      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
+      s1_frame  <= '1' when s0_kind = K_FRAME else '0';
+      if Rst = '1' then
+        last_cmd  <= MC_NONE_S;
+        s0_kind   <= K_NONE;
+        s1_region <= '0';
+        s1_frame  <= '0';
+      end if;
+    end if;
+  end process;
+
+  Out_Region <= s1_region;
+  Out_Frame  <= s1_frame;
+  Out_Feat   <= s1_feat;
+end architecture;
