@@ -16,6 +16,7 @@ package bt_sim_pkg is
 
   procedure load_image(path : in string; img : out image_t);
   function hex(u : unsigned) return string;
+  function u2r(u : unsigned) return real;
   function ends_with(s, suffix : string) return boolean;
 end package;
 
@@ -28,6 +29,16 @@ package body bt_sim_pkg is
       return false;
     end if;
     return s(s'right - suffix'length + 1 to s'right) = suffix;
+  end function;
+
+  function u2r(u : unsigned) return real is
+    variable r : real := 0.0;
+  begin
+    for i in u'high downto u'low loop
+      r := r * 2.0;
+      if u(i) = '1' then r := r + 1.0; end if;
+    end loop;
+    return r;
   end function;
 
   function hex(u : unsigned) return string is
@@ -94,7 +105,7 @@ package body bt_sim_pkg is
     while not endfile(f) loop
       readline(f, l);
       if l'length > 0 and l(l'left) /= '#' then
-        rows(h) := l;
+        rows(h) := new string'(l.all);
         h := h + 1;
       end if;
     end loop;

@@ -66,8 +66,9 @@ architecture sim of bt_tb_core is
   signal dbg_state : natural;  -- for waveforms
 
   -- what the camera sent, per frame (index mod FIFO_N)
-  type sums_t is array (0 to 12) of unsigned(63 downto 0);  -- count, sums x..wy, then minx, maxx, miny, maxy
-  type sums_arr_t is array (0 to FIFO_N - 1) of sums_t;
+  type sums_t is array (0 to 12) of unsigned(63 downto 0);  -- count, sums x..wy, then maxx, minx, maxy, miny
+  type rsums_t is array (0 to 12) of real;                   -- the same, exact while below 2^53
+  type sums_arr_t is array (0 to FIFO_N - 1) of rsums_t;
   type int_arr_t is array (0 to FIFO_N - 1) of integer;
   type row_end_t is array (0 to FIFO_N - 1, 0 to MAX_H + 1) of integer;
   signal exp_sums : sums_arr_t;
@@ -115,11 +116,11 @@ begin
     variable s1, s2 : positive := SEED;
     variable rnd : real;
     variable k, nf : natural := 0;
-    variable sums : sums_t;
+    variable sums : rsums_t;
     variable ch : character;
     variable good : boolean;
     variable px, w, nbeats, y_lim : natural;
-    variable xx, yy : unsigned(63 downto 0);
+    variable xr, yr, wr : real;
 
     procedure tick is
     begin
@@ -170,8 +171,8 @@ begin
       ragged := path.all = "ragged";
       rows_lim := -1;
       beats_lim := -1;
-      sums := (others => (others => '0'));
-      sums(10) := (others => '1'); sums(12) := (others => '1');  -- min x, min y start high
+      sums := (others => 0.0);
+      sums(10) := 1.0e9; sums(12) := 1.0e9;  -- min x, min y start high
       if path.all = "empty" then
         fv <= '1';
         start_cycle(k mod FIFO_N) <= cycle;
@@ -223,21 +224,22 @@ begin
                 data(8 * i + 7 downto 8 * i) <= std_logic_vector(to_unsigned(px, 8));
                 if px >= THRESHOLD and 3 * b + i < MAX_W and y < MAX_H then
                   if WEIGHT_OFFS /= 0 then w := px - THRESHOLD; else w := px; end if;
-                  xx := to_unsigned(3 * b + i, 64);
-                  yy := to_unsigned(y, 64);
-                  sums(0) := sums(0) + 1;
-                  sums(1) := sums(1) + xx;
-                  sums(2) := sums(2) + yy;
-                  sums(3) := sums(3) + resize(xx * xx, 64);
-                  sums(4) := sums(4) + resize(yy * yy, 64);
-                  sums(5) := sums(5) + resize(xx * yy, 64);
-                  sums(6) := sums(6) + w;
-                  sums(7) := sums(7) + resize(xx * to_unsigned(w, 64), 64);
-                  sums(8) := sums(8) + resize(yy * to_unsigned(w, 64), 64);
-                  if xx > sums(9) then sums(9) := xx; end if;
-                  if xx < sums(10) then sums(10) := xx; end if;
-                  if yy > sums(11) then sums(11) := yy; end if;
-                  if yy < sums(12) then sums(12) := yy; end if;
+                  xr := real(3 * b + i);
+                  yr := real(y);
+                  wr := real(w);
+                  sums(0) := sums(0) + 1.0;
+                  sums(1) := sums(1) + xr;
+                  sums(2) := sums(2) + yr;
+                  sums(3) := sums(3) + xr * xr;
+                  sums(4) := sums(4) + yr * yr;
+                  sums(5) := sums(5) + xr * yr;
+                  sums(6) := sums(6) + wr;
+                  sums(7) := sums(7) + xr * wr;
+                  sums(8) := sums(8) + yr * wr;
+                  sums(9) := realmax(sums(9), xr);
+                  sums(10) := realmin(sums(10), xr);
+                  sums(11) := realmax(sums(11), yr);
+                  sums(12) := realmin(sums(12), yr);
                 end if;
               else
                 keep(i) <= '0';
@@ -255,7 +257,7 @@ begin
           keep <= "111";
           exit when rows_lim >= 0 and y = rows_lim;  -- truncated: frame valid drops inside the line
           lv <= '0';
-          row_end(k mod FIFO_N, y) <= cycle;
+          if y <= MAX_H + 1 then row_end(k mod FIFO_N, y) <= cycle; end if;
           rows_done(k mod FIFO_N) <= y + 1;
           if y < y_lim - 1 then
             for i in 1 to HBLANK loop tick; end loop;
@@ -352,9 +354,9 @@ begin
         -- features are conserved over a frame without overflow
         if flags_any_overflow(o_status.flags) = '0' and o_status.flags.too_large = '0' then
           for i in 0 to 12 loop
-            assert acc(i) = exp_sums(slot)(i) or (i >= 9 and exp_sums(slot)(0) = 0)
+            assert u2r(acc(i)) = exp_sums(slot)(i) or (i >= 9 and exp_sums(slot)(0) = 0.0)
               report "bt_tb_core: frame " & integer'image(k) & " feature sum " & integer'image(i)
-                     & " over its regions is " & hex(acc(i)) & ", over its foreground " & hex(exp_sums(slot)(i))
+                     & " over its regions is " & hex(acc(i)) & ", over its foreground " & real'image(exp_sums(slot)(i))
               severity failure;
           end loop;
         end if;
@@ -401,9 +403,9 @@ begin
     variable nxt, prv, mst : lab_arr_t := (others => 0);
     variable fin : bit_arr_t := (others => false);
     variable in_use, in_ds : bit_arr_t := (others => false);
-    type touch_t is array (0 to 63) of natural;
+    type touch_t is array (0 to 2 * LABELS + 8) of natural;
     variable touch_list : touch_t;
-    variable n_touched : natural range 0 to 63 := 0;
+    variable n_touched : natural range 0 to 2 * LABELS + 8 := 0;
     variable alloc_frame : lab_arr_t := (others => 0);
     variable fends_s2 : natural := 0;
     type cov_t is array (ll_state_t) of natural;
@@ -413,6 +415,7 @@ begin
     file fcov : text;
     variable l : line;
     variable finished_sim : boolean := false;
+    variable seen_reset : boolean := false;
 
     procedure check_elem(e : natural; ctx : string) is
       variable m : natural;
@@ -458,10 +461,10 @@ begin
     end procedure;
   begin
     if rising_edge(clk) and CHECK_INV /= 0 and rst = '0' then
-      if dbg.state /= prev_state or dbg.state = UPDATE_MASTERS_S then
-        cov(dbg.state) := cov(dbg.state) + 1;
+      if dbg.state /= prev_state or dbg.state = UPDATE_MASTERS_S or not seen_reset then
+        cov(dbg.state) := cov(dbg.state) + 1;  -- state entries (each updateMasters step counts)
       end if;
-      if cycle < 20 then cov(STARTUP_S) := cov(STARTUP_S) + 1; end if;
+      seen_reset := true;
       prev_state := dbg.state;
       if dbg_slot.gvalid = '1' or dbg_slot.fend = '1' then
         if dbg_slot.fend = '1' then fends_s2 := fends_s2 + 1; end if;

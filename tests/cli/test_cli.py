@@ -84,3 +84,23 @@ def test_demo_prints_region_table_against_truth():
     assert "truth_x" in res.stdout and "worst weighted-centre error" in res.stdout
     worst = float(res.stdout.strip().split()[-2])
     assert worst < 0.5
+
+
+def test_rtl_run_gives_the_same_json_as_model_run(tmp_path):
+    from blobtrack.images import adversarial, salt_pepper
+    write_pgm(tmp_path / "a.pgm", salt_pepper(2, 40, 30).image)
+    write_pgm(tmp_path / "b.pgm", adversarial("ladder").image)
+    files = [str(tmp_path / "a.pgm"), str(tmp_path / "b.pgm")]
+    common = ["-t", "90", "--weight", "offset", "--min-count", "2"]
+    r1 = CliRunner().invoke(main, ["model", "run", *files, *common, "--json", str(tmp_path / "m.json")])
+    r2 = CliRunner().invoke(main, ["rtl", "run", "--engine", "ghdl", *files, *common, "--stall-prob", "0.1",
+                                   "--json", str(tmp_path / "r.json")])
+    assert r1.exit_code == 0 and r2.exit_code == 0, r2.output
+    m = json.loads((tmp_path / "m.json").read_text())["frames"]
+    r = json.loads((tmp_path / "r.json").read_text())["frames"]
+    for fm, fr in zip(m, r):
+        assert (fm["image"], fm["width"], fm["height"]) == (fr["image"], fr["width"], fr["height"])
+        assert_same_regions(fr["regions"], fm["regions"], fm["image"])
+        assert fr["status"]["regions"] == fm["status"]["regions"]
+        assert fr["status"]["dropped_by_filter"] == fm["status"]["dropped_by_filter"]
+        assert fr["status"]["overflow"] is False

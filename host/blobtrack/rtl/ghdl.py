@@ -130,9 +130,11 @@ def _signed64(v: int) -> int:
 
 def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
              size: CoreSize | None = None, commands: list[str] | None = None, check: bool = True,
-             labelmap: Path | None = None, timeout: float = 3600.0) -> list[RtlFrame]:
+             labelmap: Path | None = None, timeout: float = 3600.0,
+             coverage: dict | None = None) -> list[RtlFrame]:
     """Stream images back to back through the simulated core; one result per frame.
 
+    ``coverage``, when given, receives the number of entries into each equivalence-handling state.
     ``commands`` may replace the plain frame list with camera commands (``frame``, ``trunc R B``,
     ``ragged``, ``empty``), one per image (``empty`` takes no image: pass None there).
     """
@@ -171,6 +173,11 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
         if labelmap is not None:
             gen["LABELMAP_FILE"] = str(labelmap)
         _run([str(exe), *[f"-g{k}={v}" for k, v in gen.items()], "--ieee-asserts=disable"], d, timeout)
+        if coverage is not None and (d / "out.txt.cov").exists():
+            for line in (d / "out.txt.cov").read_text().split("\n"):
+                if line.strip():
+                    state, count = line.split()
+                    coverage[state.lower()] = coverage.get(state.lower(), 0) + int(count)
         return _parse(d / "out.txt", images, cfg, size)
 
 

@@ -30,110 +30,108 @@ architecture rtl of bt_calc_features is
   -- coordinates never exceed the maximum size: keep only their significant bits
   constant GB_C : positive := maximum(1, bits_for((MAX_W_G + 2) / 3 - 1));
   constant YB_C : positive := maximum(1, bits_for(MAX_H_G - 1));
+  constant XMAX_C : natural := 3 * ((MAX_W_G + 2) / 3);
+  subtype xi_t is natural range 0 to XMAX_C;
+  subtype yi_t is natural range 0 to MAX_H_G - 1;
+
+  -- the per-group terms stay below 2^31 for images up to 16384 x 16384, so they are computed
+  -- as integers (exact widths in synthesis, fast in simulation) and widened at the end
   type s1_t is record
     slot   : slot_t;
-    n      : unsigned(1 downto 0);
-    si     : unsigned(1 downto 0);   -- sum of indices (0..3)
-    sii    : unsigned(2 downto 0);   -- sum of squared indices (0..5)
-    sw     : unsigned(9 downto 0);   -- sum of weights
-    siw    : unsigned(10 downto 0);  -- sum of index * weight
-    fmin, fmax : unsigned(1 downto 0);
-    x0     : unsigned(17 downto 0);
+    n      : natural range 0 to 3;
+    si     : natural range 0 to 3;    -- sum of indices
+    sii    : natural range 0 to 5;    -- sum of squared indices
+    sw     : natural range 0 to 765;  -- sum of weights
+    siw    : natural range 0 to 1275; -- sum of index * weight
+    fmin, fmax : natural range 0 to 2;
+    x0     : xi_t;
+    y      : yi_t;
   end record;
   type s2_t is record
     s1     : s1_t;
-    x0x0   : unsigned(35 downto 0);
-    yy     : unsigned(31 downto 0);
-    x0y    : unsigned(33 downto 0);
-    x0w    : unsigned(27 downto 0);
-    yw     : unsigned(25 downto 0);
+    x0x0   : natural range 0 to XMAX_C * XMAX_C;
+    yy     : natural range 0 to (MAX_H_G - 1) * (MAX_H_G - 1);
+    x0y    : natural range 0 to XMAX_C * (MAX_H_G - 1);
+    x0w    : natural range 0 to XMAX_C * 765;
+    yw     : natural range 0 to (MAX_H_G - 1) * 765;
   end record;
-  constant S1_INIT_C : s1_t := (SLOT_NONE_C, "00", "00", "000", (others => '0'), (others => '0'), "00", "00",
-                                (others => '0'));
-  constant S2_INIT_C : s2_t := (S1_INIT_C, (others => '0'), (others => '0'), (others => '0'), (others => '0'),
-                                (others => '0'));
+  constant S1_INIT_C : s1_t := (SLOT_NONE_C, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+  constant S2_INIT_C : s2_t := (S1_INIT_C, 0, 0, 0, 0, 0);
   signal r1 : s1_t := S1_INIT_C;
   signal r2 : s2_t := S2_INIT_C;
   signal r3_slot : slot_t := SLOT_NONE_C;
   signal r3_feat : feat_t := FEAT_ZERO_C;
 
-  function f64(u : unsigned) return field_t is
+  function f64(i : natural) return field_t is
   begin
-    return resize(u, FW_C);
-  end function;
-
-  -- n * v for n in 0..3 by shift and add
-  function times_n(n : unsigned(1 downto 0); v : field_t) return field_t is
-    variable r : field_t := (others => '0');
-  begin
-    if n(0) = '1' then r := r + v; end if;
-    if n(1) = '1' then r := r + shift_left(v, 1); end if;
-    return r;
+    return to_unsigned(i, FW_C);
   end function;
 begin
+  assert MAX_W_G <= 16384 and MAX_H_G <= 16384
+    report "bt_calc_features: MAX_W_G and MAX_H_G must be at most 16384" severity failure;
+
   p_reg : process (Clk)
     variable b    : s1_t;
     variable f    : feat_t;
-    variable x0f, yf, minx, maxx : field_t;
-    variable bias : field_t;
+    variable minx, maxx : natural;
+    variable wi   : natural range 0 to 255;
   begin
     if rising_edge(Clk) then
       -- stage A: basics of the group
       b := S1_INIT_C;
       b.slot := In_Slot;
-      b.slot.y := resize(In_Slot.y(YB_C - 1 downto 0), 16);
-      b.slot.g := resize(In_Slot.g(GB_C - 1 downto 0), 16);
       for i in 0 to 2 loop
+        wi := to_integer(In_Slot.w(i));
         if In_Slot.f(i) = '1' then
           b.n   := b.n + 1;
           b.si  := b.si + i;
           b.sii := b.sii + i * i;
-          b.sw  := b.sw + resize(In_Slot.w(i), 10);
-          b.siw := b.siw + resize(In_Slot.w(i) * to_unsigned(i, 2), 11);
+          b.sw  := b.sw + wi;
+          b.siw := b.siw + i * wi;
         end if;
       end loop;
       for i in 2 downto 0 loop
-        if In_Slot.f(i) = '1' then b.fmin := to_unsigned(i, 2); end if;
+        if In_Slot.f(i) = '1' then b.fmin := i; end if;
       end loop;
       for i in 0 to 2 loop
-        if In_Slot.f(i) = '1' then b.fmax := to_unsigned(i, 2); end if;
+        if In_Slot.f(i) = '1' then b.fmax := i; end if;
       end loop;
-      b.x0 := resize(b.slot.g * 3, 18);
+      b.x0 := 3 * to_integer(In_Slot.g(GB_C - 1 downto 0));
+      b.y  := to_integer(In_Slot.y(YB_C - 1 downto 0)) mod MAX_H_G;
       r1 <= b;
 
       -- stage B: products
       r2.s1   <= r1;
       r2.x0x0 <= r1.x0 * r1.x0;
-      r2.yy   <= r1.slot.y * r1.slot.y;
-      r2.x0y  <= r1.x0 * r1.slot.y;
+      r2.yy   <= r1.y * r1.y;
+      r2.x0y  <= r1.x0 * r1.y;
       r2.x0w  <= r1.x0 * r1.sw;
-      r2.yw   <= r1.slot.y * r1.sw;
+      r2.yw   <= r1.y * r1.sw;
 
-      -- stage C: the feature record of the group
-      x0f  := f64(r2.s1.x0);
-      yf   := f64(r2.s1.slot.y);
-      minx := x0f + r2.s1.fmin;
-      maxx := x0f + r2.s1.fmax;
-      bias := to_unsigned(MAX_H_G - 1, FW_C);
-      f.count   := f64(r2.s1.n);
-      f.min_x   := minx;
-      f.max_x   := maxx;
-      f.min_y   := yf;
-      f.max_y   := yf;
-      f.sum_x   := times_n(r2.s1.n, x0f) + r2.s1.si;
-      f.sum_y   := times_n(r2.s1.n, yf);
-      f.sum_xx  := times_n(r2.s1.n, f64(r2.x0x0)) + f64(x0f(FW_C - 3 downto 0) * r2.s1.si & '0') + r2.s1.sii;
-      f.sum_yy  := times_n(r2.s1.n, f64(r2.yy));
-      f.sum_xy  := times_n(r2.s1.n, f64(r2.x0y)) + times_n(r2.s1.si, yf);
-      f.sum_w   := f64(r2.s1.sw);
-      f.sum_wx  := f64(r2.x0w) + r2.s1.siw;
-      f.sum_wy  := f64(r2.yw);
-      f.min_xpy := minx + yf;
-      f.max_xpy := maxx + yf;
-      f.min_xmy := minx + bias - yf;
-      f.max_xmy := maxx + bias - yf;
+      -- stage C: the feature record of the group (held while no group passes)
+      if r2.s1.slot.gvalid = '1' then
+        minx := r2.s1.x0 + r2.s1.fmin;
+        maxx := r2.s1.x0 + r2.s1.fmax;
+        f.count   := f64(r2.s1.n);
+        f.min_x   := f64(minx);
+        f.max_x   := f64(maxx);
+        f.min_y   := f64(r2.s1.y);
+        f.max_y   := f64(r2.s1.y);
+        f.sum_x   := f64(r2.s1.n * r2.s1.x0 + r2.s1.si);
+        f.sum_y   := f64(r2.s1.n * r2.s1.y);
+        f.sum_xx  := f64(r2.s1.n * r2.x0x0 + 2 * r2.s1.si * r2.s1.x0 + r2.s1.sii);
+        f.sum_yy  := f64(r2.s1.n * r2.yy);
+        f.sum_xy  := f64(r2.s1.n * r2.x0y + r2.s1.si * r2.s1.y);
+        f.sum_w   := f64(r2.s1.sw);
+        f.sum_wx  := f64(r2.x0w + r2.s1.siw);
+        f.sum_wy  := f64(r2.yw);
+        f.min_xpy := f64(minx + r2.s1.y);
+        f.max_xpy := f64(maxx + r2.s1.y);
+        f.min_xmy := f64(minx + MAX_H_G - 1 - r2.s1.y);
+        f.max_xmy := f64(maxx + MAX_H_G - 1 - r2.s1.y);
+        r3_feat <= f;
+      end if;
       r3_slot <= r2.s1.slot;
-      r3_feat <= f;
 
       if Rst = '1' then
         r1 <= S1_INIT_C;

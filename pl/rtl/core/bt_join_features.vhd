@@ -62,7 +62,7 @@ begin
     else
       base := rd_data;
     end if;
-    if r_slot.is_new = '1' then
+    if r_slot.is_new = '1' or r_slot.gvalid = '0' then
       res := r_feat;
     else
       res := feat_merge(feat_unpack(base, WIDTHS_G), r_feat);

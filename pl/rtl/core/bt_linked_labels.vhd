@@ -416,10 +416,10 @@ begin
       fl_din  <= std_logic_vector(r.rel2(LW_C - 1 downto 0));
       v.rel2_v := '0';
     end if;
-    if Pool_Pop = '1' and (rel = '0' and r.rel2_v = '0') then
-      v.in_use := v.in_use + 1;
-    elsif Pool_Pop = '0' and (rel = '1' or r.rel2_v = '1') then
-      v.in_use := v.in_use - 1;
+    if Pool_Pop = '1' and (rel = '0' and r.rel2_v = '0') and r.in_use < LABELS_G then
+      v.in_use := r.in_use + 1;
+    elsif Pool_Pop = '0' and (rel = '1' or r.rel2_v = '1') and r.in_use > 0 then
+      v.in_use := r.in_use - 1;
     end if;
     if r.state = STARTUP_S then
       v.in_use := 0;
