@@ -25,7 +25,7 @@ demo: $(STAMP)
 	$(VENV)/bin/blobtrack demo --frames 3
 
 test: $(STAMP)
-	$(PY) -m pytest -n $(JOBS) --dist loadgroup $(PYTEST_ARGS) tests
+	$(PY) -m pytest -n $(JOBS) --dist load $(PYTEST_ARGS) tests
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check host tests

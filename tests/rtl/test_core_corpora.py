@@ -7,7 +7,6 @@ from blobtrack.model import Config
 from blobtrack.rtl import CameraTiming
 from tests.rtl.conftest import check_exact
 
-pytestmark = pytest.mark.xdist_group("rtl")
 
 TIGHT = CameraTiming(hblank=1, vblank=1)
 STALLS = CameraTiming(hblank=2, vblank=3, dv_delay=2, fv_pad=1, stall_prob=0.25, seed=7)

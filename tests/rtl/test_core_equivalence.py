@@ -8,7 +8,6 @@ from blobtrack.images import read_text, salt_pepper
 from blobtrack.model import Config
 from tests.rtl.conftest import check_exact
 
-pytestmark = pytest.mark.xdist_group("rtl")
 
 HERE = Path(__file__).parent / "images"
 HAND_MADE = sorted(HERE.glob("*.txt"))

@@ -6,7 +6,6 @@ from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config
 from tests.rtl.conftest import check_exact
 
-pytestmark = pytest.mark.xdist_group("rtl")
 
 
 @pytest.mark.parametrize("cfg", [

@@ -8,7 +8,6 @@ from blobtrack.model import Config, run_frame
 from blobtrack.rtl import CameraTiming, CoreSize, run_ghdl
 from tests.conftest import assert_same_regions
 
-pytestmark = pytest.mark.xdist_group("rtl")
 
 CFG = Config(threshold=128)
 

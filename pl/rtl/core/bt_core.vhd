@@ -87,7 +87,10 @@ architecture rtl of bt_core is
   signal cfg_push, cfg_full, cfg_valid, st_push, st_full, st_valid, frame_pop : std_logic;
   signal cfg_din, cfg_dout : std_logic_vector(127 downto 0);
   signal st_din, st_dout : std_logic_vector(6 downto 0);
-  signal head_cfg : filter_cfg_t;
+  signal head_cfg, cfg_in : filter_cfg_t;
+  signal head_flags : frame_flags_t;
+  signal fq_head : label_t;
+  signal fq_din : std_logic_vector(LW_C - 1 downto 0);
 begin
   assert LABELS_G >= 2 report "bt_core: LABELS_G must be at least 2" severity failure;
   assert JQ_DEPTH_G >= 2 report "bt_core: JQ_DEPTH_G must be at least 2" severity failure;
@@ -134,13 +137,13 @@ begin
   u_finished_queue : entity work.bt_fifo
     generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G + FRAMES_G)
     port map (Clk => Clk, Rst => Rst, In_Push => fq_push,
-              In_Data => std_logic_vector(fq_label_in(LW_C - 1 downto 0)), In_Full => fq_full,
+              In_Data => fq_din, In_Full => fq_full,
               Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
 
   u_linked : entity work.bt_linked_labels
     generic map (LABELS_G => LABELS_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
-              Fq_Valid => fq_valid, Fq_Label => resize(unsigned(fq_dout), 16), Fq_Pop => fq_pop,
+              Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
               Mc_Cmd => mc_cmd, Mc_Label => mc_label, Dbg => Dbg_LL);
 
@@ -153,8 +156,13 @@ begin
   -- per-frame queues: the filter configuration (from frame start) and the status flags (from frame end)
   track    <= not cfg_full;
   cfg_push <= frame_start and not cfg_full;
-  cfg_din  <= cfg_pack((min_count => Cfg_MinCount, max_count => Cfg_MaxCount, x0 => Cfg_RoiX0, y0 => Cfg_RoiY0,
-                        x1 => Cfg_RoiX1, y1 => Cfg_RoiY1));
+  cfg_in.min_count <= Cfg_MinCount;
+  cfg_in.max_count <= Cfg_MaxCount;
+  cfg_in.x0 <= Cfg_RoiX0;
+  cfg_in.y0 <= Cfg_RoiY0;
+  cfg_in.x1 <= Cfg_RoiX1;
+  cfg_in.y1 <= Cfg_RoiY1;
+  cfg_din  <= cfg_pack(cfg_in);
   st_push  <= slot7.fend and slot7.tracked;
   st_din   <= flags_pack(slot7.flags);
 
@@ -168,11 +176,14 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Push => st_push, In_Data => st_din, In_Full => st_full,
               Out_Valid => st_valid, Out_Data => st_dout, Out_Pop => frame_pop, Level => open);
 
-  head_cfg <= cfg_unpack(cfg_dout);
+  head_cfg   <= cfg_unpack(cfg_dout);
+  head_flags <= flags_unpack(st_dout);
+  fq_head    <= resize(unsigned(fq_dout), 16);
+  fq_din     <= std_logic_vector(fq_label_in(LW_C - 1 downto 0));
 
   u_filter : entity work.bt_basic_filter
     port map (Clk => Clk, Rst => Rst, In_Region => m_region, In_Frame => m_frame, In_Feat => m_feat,
-              Frame_Cfg => head_cfg, Frame_Flags => flags_unpack(st_dout), Frame_Pop => frame_pop,
+              Frame_Cfg => head_cfg, Frame_Flags => head_flags, Frame_Pop => frame_pop,
               Lvl_Join => jq_level, Lvl_Fin => fq_level, Lvl_Rr => rr_level, Lvl_Labels => pool_inuse,
               Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
               Out_FrameDone => Out_FrameDone, Out_Status => Out_Status);

@@ -13,6 +13,7 @@ use ieee.numeric_std.all;
 package bt_core_pkg is
 
   constant FW_C : natural := 64;  -- width of one field in a feature record
+  constant FEAT_MAX_BITS_C : natural := 17 * FW_C;
   subtype field_t is unsigned(FW_C - 1 downto 0);
 
   type feat_t is record
@@ -57,6 +58,7 @@ package bt_core_pkg is
 
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
   function feat_bits(wd : feat_widths_t) return natural;
+  -- feat_pack returns FEAT_MAX_BITS_C bits; the record is in the low feat_bits(wd) of them
   function feat_pack(f : feat_t; wd : feat_widths_t) return std_logic_vector;
   function feat_unpack(v : std_logic_vector; wd : feat_widths_t) return feat_t;
   -- union of two regions' features
@@ -192,6 +194,23 @@ package body bt_core_pkg is
     return b;
   end function;
 
+  -- unsigned division by a small constant, by shift and subtract (elaboration time only)
+  function udiv(u : unsigned; d : positive) return unsigned is
+    alias uu : unsigned(u'length - 1 downto 0) is u;
+    variable q : unsigned(u'length - 1 downto 0) := (others => '0');
+    variable r : unsigned(u'length downto 0) := (others => '0');
+    constant dd : unsigned(u'length downto 0) := to_unsigned(d, u'length + 1);
+  begin
+    for i in uu'high downto 0 loop
+      r := r(r'high - 1 downto 0) & uu(i);
+      if r >= dd then
+        r := r - dd;
+        q(i) := '1';
+      end if;
+    end loop;
+    return q;
+  end function;
+
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t is
     variable r       : feat_widths_t;
     constant mw      : unsigned(31 downto 0) := to_unsigned(max_w, 32);
@@ -201,8 +220,8 @@ package body bt_core_pkg is
     constant tri_x   : unsigned(63 downto 0) := shift_right(mw * mw1, 1);   -- sum of x over one row
     constant tri_y   : unsigned(63 downto 0) := shift_right(mh * mh1, 1);   -- sum of y over one column
     -- sum of x^2 over one row: (mw-1) mw (2mw-1) / 6
-    constant sq_x    : unsigned(95 downto 0) := (mw1 * mw * (mw + mw1)) / 6;
-    constant sq_y    : unsigned(95 downto 0) := (mh1 * mh * (mh + mh1)) / 6;
+    constant sq_x    : unsigned(95 downto 0) := udiv(mw1 * mw * (mw + mw1), 6);
+    constant sq_y    : unsigned(95 downto 0) := udiv(mh1 * mh * (mh + mh1), 6);
     constant vmax    : unsigned(31 downto 0) := to_unsigned(255, 32);
   begin
     r.count  := bits_for_u(mw * mh);                               -- (3.11)
@@ -238,7 +257,7 @@ package body bt_core_pkg is
   end function;
 
   function feat_pack(f : feat_t; wd : feat_widths_t) return std_logic_vector is
-    variable v : std_logic_vector(feat_bits(wd) - 1 downto 0);
+    variable v : std_logic_vector(FEAT_MAX_BITS_C - 1 downto 0) := (others => '0');
     variable p : natural := 0;
     procedure put(x : field_t; w : natural) is
     begin
@@ -256,13 +275,14 @@ package body bt_core_pkg is
     put(f.sum_w, wd.sum_w); put(f.sum_wx, wd.sum_wx); put(f.sum_wy, wd.sum_wy);
     put(f.min_xpy, wd.xpy); put(f.max_xpy, wd.xpy);
     put(f.min_xmy, wd.xmy); put(f.max_xmy, wd.xmy);
-    return v;
+    return v;  -- the packed record is in bits feat_bits(wd)-1 downto 0
   end function;
 
   function feat_unpack(v : std_logic_vector; wd : feat_widths_t) return feat_t is
-    alias vv : std_logic_vector(v'length - 1 downto 0) is v;
+    variable vv : std_logic_vector(FEAT_MAX_BITS_C - 1 downto 0) := (others => '0');
     variable f : feat_t := FEAT_ZERO_C;
     variable p : natural := 0;
+    alias vin : std_logic_vector(v'length - 1 downto 0) is v;
     procedure get(w : natural; r : out field_t) is
     begin
       r := (others => '0');
@@ -272,6 +292,7 @@ package body bt_core_pkg is
       end if;
     end procedure;
   begin
+    vv(v'length - 1 downto 0) := vin;
     get(wd.count, f.count);
     get(wd.x, f.min_x); get(wd.x, f.max_x);
     get(wd.y, f.min_y); get(wd.y, f.max_y);

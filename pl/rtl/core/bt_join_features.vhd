@@ -73,7 +73,7 @@ begin
       we <= '0';
     end if;
     wr_addr_i <= to_integer(r_slot.lab) when r_slot.lab <= LABELS_G else 0;
-    wr_data_i <= feat_pack(res, WIDTHS_G);
+    wr_data_i <= feat_pack(res, WIDTHS_G)(FB_C - 1 downto 0);
   end process;
 
   p_reg : process (Clk)

@@ -203,19 +203,22 @@ begin
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
     e1 := unpack(a_rd);
+    ec := WORD_NONE_C;
+    ep := WORD_NONE_C;
     e2 := unpack(b_rd);
 
-    case r.state is
-      when STARTUP_S =>
+    -- an if-chain, not a case: GHDL 2.0 writes a case on an enumeration without a default,
+    -- from which Yosys would infer latches
+    if r.state = STARTUP_S then
         v.next_new := 0;
         v.in_use   := 0;
         dispatch;
 
-      when IDLE_S =>
+    elsif r.state = IDLE_S then
         dispatch;
 
       -- ---------------------------------------------------------- union of subsets
-      when CHECK_JOIN_S =>
+    elsif r.state = CHECK_JOIN_S then
         if r.jb = 0 then
           wr_a(r.ja, mk((others => '0'), (others => '0'), r.ja, '0'));  -- a new subset of one label
           dispatch;
@@ -225,7 +228,7 @@ begin
           v.state := CHECK_MASTERS_S;
         end if;
 
-      when CHECK_MASTERS_S =>
+    elsif r.state = CHECK_MASTERS_S then
         if e1.mst = e2.mst then
           dispatch;  -- already in one subset
         elsif e1.mst = r.ja and e1.nxt = 0 and e2.mst = r.jb and e2.nxt = 0 then
@@ -241,7 +244,7 @@ begin
           v.state := CHECK_MASTER_FLAGS_S;
         end if;
 
-      when CHECK_MASTER_FLAGS_S =>
+    elsif r.state = CHECK_MASTER_FLAGS_S then
         -- e1, e2: the masters; a finished master is kept (A), the other joins it (B)
         if e2.fin = '1' and e1.fin = '0' then
           v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
@@ -257,7 +260,7 @@ begin
           v.state := CORRECT_MASTERS_S;
         end if;
 
-      when CORRECT_MASTERS_S =>
+    elsif r.state = CORRECT_MASTERS_S then
         if r.eb.nxt /= 0 then
           wr_a(r.mb, mk(r.eb.nxt, r.ma, r.ma, '0'));
           rd_b(r.eb.nxt);
@@ -276,7 +279,7 @@ begin
           end if;
         end if;
 
-      when JOIN_FIN_MASTERS_S =>
+    elsif r.state = JOIN_FIN_MASTERS_S then
         -- both masters finished (figure 3.11): B leaves, its children follow A
         wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1'));
         rd_b(r.eb.nxt);
@@ -288,7 +291,7 @@ begin
         free_label(r.mb);
         v.state := UPDATE_MASTERS_S;
 
-      when UPDATE_MASTERS_S =>
+    elsif r.state = UPDATE_MASTERS_S then
         ec := e2;
         if r.first_fin = '1' then
           command(MC_MERGE_S, r.new_master);
@@ -310,12 +313,12 @@ begin
           end if;
         end if;
 
-      when CORRECT_LAST_CHILD_S =>
+    elsif r.state = CORRECT_LAST_CHILD_S then
         wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin));
         dispatch;
 
       -- ---------------------------------------------------------- finished labels
-      when GET_FINISHED_S =>
+    elsif r.state = GET_FINISHED_S then
         if r.f = 0 then
           command(MC_FRAME_S, (others => '0'));  -- every label of the frame is done
           dispatch;
@@ -325,7 +328,7 @@ begin
           v.state := CHECK_FINISHED_S;
         end if;
 
-      when CHECK_FINISHED_S =>
+    elsif r.state = CHECK_FINISHED_S then
         v.ef := e1;
         if e1.mst = r.f and e1.nxt = 0 then
           command(MC_SEND_S, r.f);       -- a region of one label: done
@@ -341,7 +344,7 @@ begin
           v.state := CHECK_MASTER_FIN_S;
         end if;
 
-      when CHECK_MASTER_FIN_S =>
+    elsif r.state = CHECK_MASTER_FIN_S then
         v.em := e1;
         v.en := e2;
         v.fm := e1.fin;
@@ -353,7 +356,7 @@ begin
         end if;
         v.state := CLOSE_GAP_S;
 
-      when CLOSE_GAP_S =>
+    elsif r.state = CLOSE_GAP_S then
         if r.ef.prv = r.m then
           ep := r.em;
         else
@@ -380,12 +383,12 @@ begin
           end if;
         end if;
 
-      when CLEAR_ELEMENT_S =>
+    elsif r.state = CLEAR_ELEMENT_S then
         wr_a(r.f, mk(r.m, (others => '0'), r.f, '1'));
         rd_b(r.m);
         v.state := REPLACE_MASTER_S;
 
-      when REPLACE_MASTER_S =>
+    elsif r.state = REPLACE_MASTER_S then
         wr_a(r.m, mk(e2.nxt, r.f, r.f, '0'));
         if e2.nxt /= 0 then
           rd_b(e2.nxt);
@@ -398,9 +401,9 @@ begin
           dispatch;
         end if;
 
-      when others =>  -- unreachable
+    else  -- unreachable
         v.state := IDLE_S;
-    end case;
+    end if;
 
     -- pool bookkeeping
     if Pool_Pop = '1' and fl_valid = '0' and r.next_new < LABELS_G then

@@ -53,7 +53,7 @@ begin
 
   Ram_Addr <= to_integer(Mc_Label) when Mc_Label <= LABELS_G else 0;
   Ram_We   <= '1' when Mc_Cmd = MC_MERGE_S else '0';
-  Ram_Wr   <= feat_pack(merged, WIDTHS_G);
+  Ram_Wr   <= feat_pack(merged, WIDTHS_G)(feat_bits(WIDTHS_G) - 1 downto 0);
 
   p_reg : process (Clk)
     variable f    : feat_t;
@@ -65,12 +65,16 @@ begin
         buf_a <= rd_feat;
       end if;
       -- stage 0: what the command will send
-      case Mc_Cmd is
-        when MC_SEND_S       => s0_kind <= K_SEND;
-        when MC_MERGE_SEND_S => s0_kind <= K_DATA;
-        when MC_FRAME_S      => s0_kind <= K_FRAME;
-        when others          => s0_kind <= K_NONE;
-      end case;
+      -- (an if-chain: GHDL 2.0 writes a case on an enumeration without a default, a latch for Yosys)
+      if Mc_Cmd = MC_SEND_S then
+        s0_kind <= K_SEND;
+      elsif Mc_Cmd = MC_MERGE_SEND_S then
+        s0_kind <= K_DATA;
+      elsif Mc_Cmd = MC_FRAME_S then
+        s0_kind <= K_FRAME;
+      else
+        s0_kind <= K_NONE;
+      end if;
       s0_feat <= merged;
       -- stage 1: the output
       if s0_kind = K_SEND then

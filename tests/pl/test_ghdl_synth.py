@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+"""Everything in pl/rtl is accepted by GHDL's synthesis, and the netlist has no latch."""
+import shutil
+import subprocess
+
+import pytest
+
+from blobtrack.rtl.ghdl import ROOT, RTL_FILES
+
+
+@pytest.mark.parametrize("generics", [
+    {},
+    {"MAX_W_G": 255, "MAX_H_G": 256, "LABELS_G": 128, "JQ_DEPTH_G": 32},
+    {"MAX_W_G": 8, "MAX_H_G": 5, "LABELS_G": 4, "JQ_DEPTH_G": 2},
+], ids=["default-1023x1024", "255x256", "tiny"])
+def test_core_synthesizes_without_latches(tmp_path, generics):
+    for f in RTL_FILES:
+        subprocess.run(["ghdl", "-a", "--std=08", f"--workdir={tmp_path}", str(ROOT / f)], check=True)
+    gen = [f"-g{k}={v}" for k, v in generics.items()]
+    res = subprocess.run(["ghdl", "--synth", "--std=08", f"--workdir={tmp_path}", *gen, "--out=verilog", "bt_core"],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr[-2000:]
+    netlist = tmp_path / "core.v"
+    netlist.write_text(res.stdout)
+    assert "module bt_core" in res.stdout
+    if shutil.which("yosys") is None:
+        pytest.fail("yosys is not installed (make setup)")
+    chk = subprocess.run(["yosys", "-q", "-p", f"read_verilog {netlist}; hierarchy -top bt_core; proc; "
+                          "select -assert-none t:$dlatch t:$adlatch t:$dlatchsr"], capture_output=True, text=True)
+    assert chk.returncode == 0, chk.stdout[-2000:] + chk.stderr[-2000:]
