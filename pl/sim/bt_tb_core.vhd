@@ -41,6 +41,8 @@ entity bt_tb_core is
     FV_PAD         : natural := 0;
     STALL_PERMILLE : natural := 0;
     SEED           : positive := 1;
+    CLK_PERIOD_NS  : positive := 10;  -- pixel clock period
+    REPEAT         : positive := 1;   -- stream the list this many times, back to back
     CHECK_INV      : natural := 1;
     TIMEOUT        : positive := 4000000
   );
@@ -80,7 +82,7 @@ architecture sim of bt_tb_core is
   signal done_count : natural := 0;
   signal frames_started : natural := 0;
 begin
-  clk <= not clk after 5 ns;
+  clk <= not clk after (CLK_PERIOD_NS * 1 ns) / 2;
   offs <= '1' when WEIGHT_OFFS /= 0 else '0';
   dbg_state <= ll_state_t'pos(dbg.state);
 
@@ -155,15 +157,16 @@ begin
       if l'length > 0 then nf := nf + 1; end if;
     end loop;
     file_close(lst);
-    frames_total <= nf;
+    frames_total <= nf * REPEAT;
 
     rst <= '1';
     for i in 0 to 9 loop tick; end loop;
     rst <= '0';
     for i in 0 to 4 loop tick; end loop;
 
-    file_open(st, lst, LIST_FILE, read_mode);
     k := 0;
+    for rep in 1 to REPEAT loop
+    file_open(st, lst, LIST_FILE, read_mode);
     while not endfile(lst) loop
       readline(lst, l);
       next when l'length = 0;
@@ -279,6 +282,7 @@ begin
       frames_sent <= k;
     end loop;
     file_close(lst);
+    end loop;
     camera_done <= true;
     wait;
   end process;

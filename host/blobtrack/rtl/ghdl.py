@@ -49,6 +49,8 @@ class CameraTiming:
     fv_pad: int = 0
     stall_prob: float = 0.0
     seed: int = 1
+    clock_ns: int = 10
+    repeat: int = 1
 
 
 @dataclass(frozen=True)
@@ -168,6 +170,7 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
             "HBLANK": timing.hblank, "VBLANK": timing.vblank, "DV_DELAY": timing.dv_delay,
             "DV_SKIP": int(timing.dv_skip), "FV_PAD": timing.fv_pad,
             "STALL_PERMILLE": int(round(timing.stall_prob * 1000)), "SEED": max(1, timing.seed),
+            "CLK_PERIOD_NS": timing.clock_ns, "REPEAT": timing.repeat,
             "CHECK_INV": int(check), "TIMEOUT": int(os.environ.get("BLOBTRACK_SIM_TIMEOUT", 4000000)),
         }
         if labelmap is not None:
@@ -178,7 +181,7 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
                 if line.strip():
                     state, count = line.split()
                     coverage[state.lower()] = coverage.get(state.lower(), 0) + int(count)
-        return _parse(d / "out.txt", images, cfg, size)
+        return _parse(d / "out.txt", list(images) * timing.repeat, cfg, size)
 
 
 def _parse(path: Path, images, cfg: Config, size: CoreSize) -> list[RtlFrame]:
