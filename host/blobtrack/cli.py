@@ -133,7 +133,8 @@ def rtl() -> None:
 
 @rtl.command("run")
 @frame_options
-@click.option("--engine", type=click.Choice(["ghdl"]), default="ghdl", show_default=True)
+@click.option("--engine", type=click.Choice(["ghdl", "verilator"]), default="ghdl", show_default=True,
+              help="ghdl: the VHDL with its checkers; verilator: the synthesized netlist, fast.")
 @click.option("--hblank", type=click.IntRange(1), default=1, show_default=True, help="Line blanking, clocks.")
 @click.option("--vblank", type=click.IntRange(1), default=1, show_default=True, help="Frame blanking, clocks.")
 @click.option("--dv-delay", type=click.IntRange(0), default=0, show_default=True,
@@ -145,14 +146,15 @@ def rtl() -> None:
 def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engine, hblank, vblank,
             dv_delay, dv_skip, stall_prob, seed) -> None:
     """Stream IMAGES back to back through the simulated core and report their regions."""
-    from .rtl import CameraTiming, SimulationError, run_ghdl
+    from .rtl import CameraTiming, SimulationError, run_ghdl, run_verilator
 
     cfg = make_config(threshold, weight, min_count, max_count, roi)
     loaded = load_images(images)
     timing = CameraTiming(hblank=hblank, vblank=vblank, dv_delay=dv_delay, dv_skip=dv_skip,
                           stall_prob=stall_prob, seed=seed)
     try:
-        results = run_ghdl([img for _, img in loaded], cfg, timing)
+        runner = run_ghdl if engine == "ghdl" else run_verilator
+        results = runner([img for _, img in loaded], cfg, timing)
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None
     frames = [frame_record(path, res) for (path, _), res in zip(loaded, results)]
@@ -162,11 +164,26 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @main.command()
 @click.option("--frames", type=click.IntRange(1), default=1, show_default=True)
 @click.option("--seed", type=int, default=7, show_default=True)
-def demo(frames, seed) -> None:
-    """Generate an LED scene, find its spots and compare them with the ground truth."""
+@click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True)
+def demo(frames, seed, engine) -> None:
+    """Moving LED spots through the synthesized core; regions against the ground truth."""
     from .demo import run_demo
+    from .rtl import SimulationError
 
-    sys.exit(run_demo(frames=frames, seed=seed))
+    try:
+        sys.exit(run_demo(frames=frames, seed=seed, engine=engine))
+    except SimulationError as exc:
+        raise click.ClickException(str(exc)) from None
+
+
+@main.command()
+@click.option("--frames", type=click.IntRange(1), default=3, show_default=True)
+@click.option("--ghdl/--no-ghdl", default=True, show_default=True, help="Also time the GHDL simulation (slow).")
+def bench(frames, ghdl) -> None:
+    """Simulation speed of the engines at 1023x1024, with the machine it ran on."""
+    from .bench import run_bench
+
+    run_bench(frames=frames, ghdl=ghdl)
 
 
 if __name__ == "__main__":

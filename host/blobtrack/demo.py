@@ -19,13 +19,20 @@ def moving_centres(frame: int, width: int, height: int, spots: int, seed: int) -
 
 
 def run_demo(frames: int = 3, seed: int = 7, width: int = 255, height: int = 256, spots: int = 5,
-             engine: str = "model") -> int:
+             engine: str = "verilator") -> int:
     cfg = Config(threshold=60, weight="offset", min_count=4)
     worst = 0.0
-    for f in range(frames):
-        truth = moving_centres(f, width, height, spots, seed)
-        scene = led_scene(seed + f, width, height, centres=truth)
-        result = run_frame(scene.image, cfg)
+    truths = [moving_centres(f, width, height, spots, seed) for f in range(frames)]
+    scenes = [led_scene(seed + f, width, height, centres=t) for f, t in enumerate(truths)]
+    stats: dict = {}
+    if engine == "verilator":
+        from .rtl import run_verilator
+
+        click.echo("building the Verilator model of the synthesized core (cached after the first run) ...")
+        results = run_verilator([s.image for s in scenes], cfg, stats=stats)
+    else:
+        results = [run_frame(s.image, cfg) for s in scenes]
+    for f, (truth, result) in enumerate(zip(truths, results)):
         click.echo(f"frame {f}: {width}x{height}, engine {engine}, {len(result.regions)} regions "
                    f"({result.dropped} filtered), threshold {cfg.threshold}")
         click.echo(f"  {'#':>2} {'count':>5} {'cog_x':>8} {'cog_y':>8} {'wcog_x':>8} {'wcog_y':>8} "
@@ -41,5 +48,9 @@ def run_demo(frames: int = 3, seed: int = 7, width: int = 255, height: int = 256
         if len(result.regions) != len(truth):
             click.echo(f"  expected {len(truth)} spots, found {len(result.regions)}", err=True)
             return 1
+    if stats:
+        rate = stats["clocks"] / stats["seconds"] if stats["seconds"] else float("nan")
+        click.echo(f"netlist simulation: {stats['clocks']} clocks in {stats['seconds']:.3f} s "
+                   f"({rate / 1e6:.2f} M clocks/s)")
     click.echo(f"worst weighted-centre error over {frames} frames: {worst:.3f} px")
     return 0

@@ -87,8 +87,7 @@ begin
   dbg_state <= ll_state_t'pos(dbg.state);
 
   u_dut : entity work.bt_core
-    generic map (MAX_W_G => MAX_W, MAX_H_G => MAX_H, LABELS_G => LABELS, JQ_DEPTH_G => JQ_DEPTH,
-                 FEATURES_G => FEAT_ALL_C)
+    generic map (MAX_W_G => MAX_W, MAX_H_G => MAX_H, LABELS_G => LABELS, JQ_DEPTH_G => JQ_DEPTH)
     port map (Clk => clk, Rst => rst, In_FrameValid => fv, In_LineValid => lv, In_DataValid => dv,
               In_Data => data, In_Keep => keep, Cfg_Enable => '1', Cfg_Threshold => to_unsigned(THRESHOLD, 8),
               Cfg_WeightOffs => offs,

@@ -189,6 +189,8 @@ def _parse(path: Path, images, cfg: Config, size: CoreSize) -> list[RtlFrame]:
                        config=cfg) for im in images]
     for line in path.read_text().splitlines():
         parts = line.split()
+        if parts[0] == "T":
+            continue
         kind, k = parts[0], int(parts[1])
         if kind in ("R", "X"):
             vals = [int(v, 16) for v in parts[3:]]

@@ -24,7 +24,11 @@ entity bt_core is
     LABELS_G   : positive := 512;    -- max(MAX_W/2, 128), eq. 3.25
     JQ_DEPTH_G : positive := 128;    -- max(MAX_W/8, 32), eq. 3.27
     FRAMES_G   : positive := 16;     -- frames in flight with their own status
-    FEATURES_G : feat_enable_t := FEAT_ALL_C
+    -- optional feature groups (count and bounding box are always built)
+    FEAT_COG_G      : boolean := true;   -- sum_x, sum_y
+    FEAT_WEIGHTED_G : boolean := true;   -- sum_w, sum_wx, sum_wy
+    FEAT_OCTAGON_G  : boolean := true;   -- min/max of x+y and x-y
+    FEAT_MOMENTS_G  : boolean := true    -- sum_xx, sum_yy, sum_xy
   );
   port (
     Clk            : in  std_logic;
@@ -56,7 +60,9 @@ entity bt_core is
 end entity;
 
 architecture rtl of bt_core is
-  constant WD_C  : feat_widths_t := feat_widths(MAX_W_G, MAX_H_G, FEATURES_G);
+  constant FEATURES_C : feat_enable_t := (cog => FEAT_COG_G, weighted => FEAT_WEIGHTED_G,
+                                          octagon => FEAT_OCTAGON_G, moments => FEAT_MOMENTS_G);
+  constant WD_C  : feat_widths_t := feat_widths(MAX_W_G, MAX_H_G, FEATURES_C);
   constant FB_C  : positive := feat_bits(WD_C);
   constant LW_C  : positive := bits_for(LABELS_G);
   constant GMAX_C : positive := (MAX_W_G + 2) / 3;

@@ -47,6 +47,7 @@ architecture rtl of bt_merge_features is
   signal s1_feat   : feat_t := FEAT_ZERO_C;
   signal merged    : feat_t;
   signal rd_feat   : feat_t;
+  constant XB_C    : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
 begin
   rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
   merged  <= feat_merge(buf_a, rd_feat);
@@ -57,7 +58,6 @@ begin
 
   p_reg : process (Clk)
     variable f    : feat_t;
-    variable bias : field_t;
   begin
     if rising_edge(Clk) then
       last_cmd <= Mc_Cmd;
@@ -82,9 +82,10 @@ begin
       else
         f := s0_feat;
       end if;
-      bias := to_unsigned(MAX_H_G - 1, FW_C);
-      f.min_xmy := f.min_xmy - bias;
-      f.max_xmy := f.max_xmy - bias;
+      -- remove the bias in integer arithmetic (x-y fits easily; GHDL 2.0 writes a 64-bit constant
+      -- operand of a subtraction as a Verilog string literal, which is a different number)
+      f.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
+      f.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
       s1_feat   <= f;
       s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';

@@ -1,0 +1,109 @@
+# SPDX-License-Identifier: MIT
+"""Verilator engine: the GHDL-synthesized netlist of the core, compiled to C++ (cached per size)."""
+from __future__ import annotations
+
+import hashlib
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from ..images import write_pgm
+from ..model import Config
+from .ghdl import RTL_FILES, ROOT, CameraTiming, CoreSize, RtlFrame, SimulationError, _parse, _run, build_dir
+
+HARNESS = ["pl/verilator/bt_vsim.cpp", "pl/verilator/bt_vsim_main.cpp", "pl/verilator/bt_vsim.h"]
+
+
+def netlist(size: CoreSize, out: Path) -> Path:
+    """Write the Verilog netlist of bt_core for this size with `ghdl --synth`."""
+    work = out / "ghdl"
+    work.mkdir(parents=True, exist_ok=True)
+    for f in RTL_FILES:
+        _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], work)
+    gen = {"MAX_W_G": size.max_width, "MAX_H_G": size.max_height, "LABELS_G": size.n_labels,
+           "JQ_DEPTH_G": size.n_join}
+    res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}", *[f"-g{k}={v}" for k, v in gen.items()],
+                "--out=verilog", "bt_core"], work)
+    path = out / "bt_core.v"
+    path.write_text(res.stdout)
+    return path
+
+
+def build(size: CoreSize) -> Path:
+    """Netlist, verilate and compile; returns the bt_vsim executable (cached by sources and size)."""
+    for tool in ("ghdl", "verilator", "g++"):
+        if shutil.which(tool) is None:
+            raise SimulationError(f"{tool} is not installed (run `make setup`)")
+    h = hashlib.sha256(repr((size.max_width, size.max_height, size.n_labels, size.n_join)).encode())
+    for f in RTL_FILES + HARNESS:
+        h.update((ROOT / f).read_bytes())
+    final = build_dir() / "verilator" / h.hexdigest()[:16]
+    exe = final / "bt_vsim"
+    if exe.exists():
+        return exe
+    build_dir().mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix="vl-", dir=build_dir()))
+    try:
+        v = netlist(size, tmp)
+        inc = ROOT / "pl/verilator"
+        _run(["verilator", "--cc", str(v), "--top-module", "bt_core", "-O3", "--x-assign", "fast", "--x-initial",
+              "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--build", "-j", "2", "--exe",
+              str(inc / "bt_vsim.cpp"), str(inc / "bt_vsim_main.cpp"), "-CFLAGS", f"-O2 -I{inc}", "-o", "bt_vsim",
+              "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
+        shutil.copy(tmp / "obj" / "bt_vsim", tmp / "bt_vsim")
+        final.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            tmp.rename(final)
+        except OSError:
+            pass
+    finally:
+        if tmp.exists() and not exe.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+        elif tmp.exists() and tmp != final:
+            shutil.rmtree(tmp, ignore_errors=True)
+    return exe
+
+
+def run_verilator(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
+                  size: CoreSize | None = None, commands: list[str] | None = None,
+                  stats: dict | None = None, timeout: float = 3600.0) -> list[RtlFrame]:
+    """Stream images back to back through the Verilator model; same results as run_ghdl."""
+    shapes = [im.shape for im in images if im is not None]
+    if size is None:
+        size = CoreSize(max(3, max(w for _, w in shapes)) if shapes else 3,
+                        max(1, max(h for h, _ in shapes)) if shapes else 1)
+    exe = build(size)
+    run_root = build_dir() / "runs"
+    run_root.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=run_root) as d:
+        d = Path(d)
+        lines = []
+        for i, im in enumerate(list(images) * timing.repeat):
+            cmd = commands[i % len(images)] if commands else "frame"
+            if cmd == "empty":
+                lines.append("empty")
+                continue
+            p = d / f"f{i % len(images)}.pgm"
+            if not p.exists():
+                write_pgm(p, np.ascontiguousarray(im, dtype=np.uint8))
+            word, *args = cmd.split()
+            lines.append(" ".join([word, str(p), *args]))
+        (d / "frames.lst").write_text("\n".join(lines) + "\n")
+        roi = cfg.roi or (0, 0, 65535, 65535)
+        max_count = min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1)
+        args = [str(d / "frames.lst"), str(d / "out.txt"), cfg.threshold, int(cfg.weight == "offset"),
+                cfg.min_count, max_count, roi[0], roi[1], min(roi[2], 65535), min(roi[3], 65535), timing.hblank,
+                timing.vblank, timing.dv_delay, int(timing.dv_skip), timing.fv_pad,
+                int(round(timing.stall_prob * 1000)), max(1, timing.seed)]
+        _run([str(exe), *map(str, args)], d, timeout)
+        out = d / "out.txt"
+        if stats is not None:
+            for line in out.read_text().splitlines():
+                if line.startswith("T "):
+                    _, clocks, secs = line.split()
+                    stats["clocks"] = int(clocks)
+                    stats["seconds"] = float(secs)
+        return _parse(out, list(images) * timing.repeat, cfg, size)
