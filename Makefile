@@ -8,7 +8,7 @@ APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libn
 PYTEST_ARGS ?=
 JOBS ?= 2
 
-.PHONY: setup demo test lint clean campaign bench help
+.PHONY: setup demo test lint clean campaign bench help synth
 
 help:
 	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
@@ -32,3 +32,6 @@ lint: $(STAMP)
 
 clean:
 	rm -rf build
+
+synth: $(STAMP)
+	$(PY) -m blobtrack.synth

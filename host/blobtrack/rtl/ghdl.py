@@ -31,6 +31,7 @@ RTL_FILES = [
     "pl/rtl/core/bt_merge_features.vhd",
     "pl/rtl/core/bt_basic_filter.vhd",
     "pl/rtl/core/bt_core.vhd",
+    "pl/rtl/core/bt_core_top.vhd",
 ]
 SIM_FILES = ["pl/sim/bt_sim_pkg.vhd", "pl/sim/bt_tb_core.vhd"]
 FLAG_NAMES = ("pool_exhausted", "join_overflow", "too_large", "truncated", "line_length", "no_lines", "merged")

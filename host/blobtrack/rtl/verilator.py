@@ -26,7 +26,7 @@ def netlist(size: CoreSize, out: Path) -> Path:
     gen = {"MAX_W_G": size.max_width, "MAX_H_G": size.max_height, "LABELS_G": size.n_labels,
            "JQ_DEPTH_G": size.n_join}
     res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}", *[f"-g{k}={v}" for k, v in gen.items()],
-                "--out=verilog", "bt_core"], work)
+                "--out=verilog", "bt_core_top"], work)
     path = out / "bt_core.v"
     path.write_text(res.stdout)
     return path
@@ -49,7 +49,7 @@ def build(size: CoreSize) -> Path:
     try:
         v = netlist(size, tmp)
         inc = ROOT / "pl/verilator"
-        _run(["verilator", "--cc", str(v), "--top-module", "bt_core", "-O3", "--x-assign", "fast", "--x-initial",
+        _run(["verilator", "--cc", str(v), "--top-module", "bt_core_top", "--prefix", "Vbt_core", "-O3", "--x-assign", "fast", "--x-initial",
               "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--build", "-j", "2", "--exe",
               str(inc / "bt_vsim.cpp"), str(inc / "bt_vsim_main.cpp"), "-CFLAGS", f"-O2 -I{inc}", "-o", "bt_vsim",
               "--Mdir", str(tmp / "obj")], tmp, timeout=3600)

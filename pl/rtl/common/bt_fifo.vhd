@@ -66,11 +66,11 @@ begin
       cnt := mem_count;
       if push = '1' then
         cnt := cnt + 1;
-        wr_ptr <= (wr_ptr + 1) mod DEPTH_G;
+        if wr_ptr = DEPTH_G - 1 then wr_ptr <= 0; else wr_ptr <= wr_ptr + 1; end if;
       end if;
       if load = '1' then
         cnt := cnt - 1;
-        rd_ptr <= (rd_ptr + 1) mod DEPTH_G;
+        if rd_ptr = DEPTH_G - 1 then rd_ptr <= 0; else rd_ptr <= rd_ptr + 1; end if;
         out_v  <= '1';
       elsif pop = '1' then
         out_v <= '0';

@@ -96,8 +96,13 @@ begin
       for i in 0 to 2 loop
         if In_Slot.f(i) = '1' then b.fmax := i; end if;
       end loop;
-      b.x0 := 3 * to_integer(In_Slot.g(GB_C - 1 downto 0));
-      b.y  := to_integer(In_Slot.y(YB_C - 1 downto 0)) mod MAX_H_G;
+      -- (bt_preproc never emits a group beyond the maximum size; the clamps only bound the ranges)
+      if to_integer(In_Slot.g(GB_C - 1 downto 0)) < (MAX_W_G + 2) / 3 then
+        b.x0 := 3 * to_integer(In_Slot.g(GB_C - 1 downto 0));
+      end if;
+      if to_integer(In_Slot.y(YB_C - 1 downto 0)) < MAX_H_G then
+        b.y := to_integer(In_Slot.y(YB_C - 1 downto 0));
+      end if;
       r1 <= b;
 
       -- stage B: products

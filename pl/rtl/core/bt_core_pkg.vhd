@@ -63,6 +63,9 @@ package bt_core_pkg is
   function feat_unpack(v : std_logic_vector; wd : feat_widths_t) return feat_t;
   -- union of two regions' features
   function feat_merge(a, b : feat_t) return feat_t;
+  -- keep only the significant bits of every unsigned field (x-y fields are left as they are), so
+  -- that synthesis sees the upper bits as constants and removes their logic
+  function feat_trim(f : feat_t; wd : feat_widths_t) return feat_t;
 
   constant FEAT_ZERO_C : feat_t := (others => (others => '0'));
 
@@ -340,6 +343,27 @@ package body bt_core_pkg is
     r.max_xpy := umax(a.max_xpy, b.max_xpy);
     r.min_xmy := umin(a.min_xmy, b.min_xmy);
     r.max_xmy := umax(a.max_xmy, b.max_xmy);
+    return r;
+  end function;
+
+  function feat_trim(f : feat_t; wd : feat_widths_t) return feat_t is
+    variable r : feat_t := f;
+    function t(x : field_t; w : natural) return field_t is
+      variable y : field_t := (others => '0');
+    begin
+      if w > 0 then
+        y(w - 1 downto 0) := x(w - 1 downto 0);
+      end if;
+      return y;
+    end function;
+  begin
+    r.count := t(f.count, wd.count);
+    r.min_x := t(f.min_x, wd.x); r.max_x := t(f.max_x, wd.x);
+    r.min_y := t(f.min_y, wd.y); r.max_y := t(f.max_y, wd.y);
+    r.sum_x := t(f.sum_x, wd.sum_x); r.sum_y := t(f.sum_y, wd.sum_y);
+    r.sum_xx := t(f.sum_xx, wd.sum_xx); r.sum_yy := t(f.sum_yy, wd.sum_yy); r.sum_xy := t(f.sum_xy, wd.sum_xy);
+    r.sum_w := t(f.sum_w, wd.sum_w); r.sum_wx := t(f.sum_wx, wd.sum_wx); r.sum_wy := t(f.sum_wy, wd.sum_wy);
+    r.min_xpy := t(f.min_xpy, wd.xpy); r.max_xpy := t(f.max_xpy, wd.xpy);
     return r;
   end function;
 

@@ -46,6 +46,7 @@ end entity;
 architecture rtl of bt_first_pass is
   constant GMAX_C : positive := (MAX_W_G + 2) / 3;
   constant LW_C   : positive := bits_for(LABELS_G);
+  constant GB_C   : positive := maximum(1, bits_for(GMAX_C - 1));
 
   type entry_t is record
     lab  : label_t;
@@ -231,10 +232,14 @@ begin
 
     -- line-cache write of this group; a read of the same address in this clock takes the new word
     lc_we    <= s.gvalid;
-    lc_waddr <= to_integer(s.g(15 downto 0)) mod GMAX_C;
+    if to_integer(s.g(GB_C - 1 downto 0)) < GMAX_C then  -- always: bt_preproc bounds the group index
+      lc_waddr <= to_integer(s.g(GB_C - 1 downto 0));
+    else
+      lc_waddr <= 0;
+    end if;
     lc_wdata <= std_logic_vector(lc_e.lab(LW_C - 1 downto 0)) & lc_e.mask;
     v.byp := '0';
-    if Lc_RdEn = '1' and s.gvalid = '1' and Lc_RdAddr = to_integer(s.g) then
+    if Lc_RdEn = '1' and s.gvalid = '1' and Lc_RdAddr = to_integer(s.g(GB_C - 1 downto 0)) then
       v.byp   := '1';
       v.byp_e := lc_e;
     end if;

@@ -50,7 +50,7 @@ architecture rtl of bt_merge_features is
   constant XB_C    : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
 begin
   rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
-  merged  <= feat_merge(buf_a, rd_feat);
+  merged  <= feat_trim(feat_merge(buf_a, rd_feat), WIDTHS_G);
 
   Ram_Addr <= to_integer(Mc_Label) when Mc_Label <= LABELS_G else 0;
   Ram_We   <= '1' when Mc_Cmd = MC_MERGE_S else '0';
@@ -86,7 +86,7 @@ begin
       -- operand of a subtraction as a Verilog string literal, which is a different number)
       f.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
       f.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
-      s1_feat   <= f;
+      s1_feat   <= feat_trim(f, WIDTHS_G);
       s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then

@@ -1,0 +1,191 @@
+# SPDX-License-Identifier: MIT
+"""`make synth`: GHDL synthesis to Verilog, Yosys synth_xilinx for the XC7Z020, and the report.
+
+Figures and what they are:
+- utilisation: Yosys `synth_xilinx -family xc7 -flatten` cell counts (no place and route);
+- `sta`: Yosys static timing over the mapped netlist with the delays of cells_sim.v (cell delays only,
+  no routing), so it is a lower bound on the critical path, not an Fmax;
+- logic depth: the longest chain of LUT/MUXF/CARRY4 cells between two sequential or I/O boundaries
+  (flip-flops, block/distributed RAM, DSP), computed from the JSON netlist.
+"""
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from .rtl.ghdl import ROOT, RTL_FILES, build_dir
+
+XC7Z020 = {"LUT": 53200, "FF": 106400, "RAMB36": 140, "DSP48E1": 220, "CARRY4": 13300}
+LOGIC = {"LUT1", "LUT2", "LUT3", "LUT4", "LUT5", "LUT6", "MUXF7", "MUXF8", "CARRY4", "INV"}
+THESIS_1024 = {"slices": 1832, "RAMB36": 24, "DSP48E1": 7, "MHz": "120-122"}
+LINKRUNCCA = {"LUT": 1886, "RAMB18": 10, "DSP48E1": 3, "ecp5_MHz": 99}
+
+
+@dataclass(frozen=True)
+class SynthConfig:
+    name: str
+    width: int
+    height: int
+    features: str  # "thesis" (count, bbox, cog, moments) or "all"
+
+    @property
+    def generics(self) -> dict:
+        g = {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
+             "JQ_DEPTH_G": max(self.width // 8, 32)}
+        if self.features == "thesis":
+            g.update({"FEAT_WEIGHTED_G": "false", "FEAT_OCTAGON_G": "false"})
+        return g
+
+
+CONFIGS = [SynthConfig(f"{s}x{s}-{f}", s, s, f) for s in (512, 1024, 2048, 4096) for f in ("thesis",)] + \
+          [SynthConfig("1024x1024-all", 1024, 1024, "all")]
+SMOKE = [SynthConfig("8x5-all", 8, 5, "all")]
+
+
+class SynthError(RuntimeError):
+    pass
+
+
+def _run(cmd, cwd, log: Path | None = None) -> str:
+    res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if log:
+        log.write_text(res.stdout + res.stderr)
+    if res.returncode != 0:
+        raise SynthError(f"{cmd[0]} failed ({res.returncode}): {(res.stderr or res.stdout)[-800:]}")
+    return res.stdout
+
+
+def logic_depth(netlist: dict, top: str) -> int:
+    """Longest path of combinational cells between sequential/IO boundaries."""
+    mod = netlist["modules"][top]
+    drivers: dict[int, str] = {}
+    inputs: dict[str, list[int]] = {}
+    for name, cell in mod["cells"].items():
+        if cell["type"] not in LOGIC:
+            continue
+        ins = []
+        for port, bits in cell["connections"].items():
+            if cell["port_directions"].get(port) == "output":
+                for b in bits:
+                    if isinstance(b, int):
+                        drivers[b] = name
+            else:
+                ins += [b for b in bits if isinstance(b, int)]
+        inputs[name] = ins
+    sys.setrecursionlimit(1000000)
+    memo: dict[str, int] = {}
+
+    def depth(c: str) -> int:
+        if c in memo:
+            return memo[c]
+        memo[c] = 1  # breaks a (never expected) combinational loop
+        d = 1 + max((depth(drivers[b]) for b in inputs[c] if b in drivers), default=0)
+        memo[c] = d
+        return d
+
+    return max((depth(c) for c in inputs), default=0)
+
+
+def synth_one(cfg: SynthConfig, out: Path) -> dict:
+    d = out / cfg.name
+    d.mkdir(parents=True, exist_ok=True)
+    work = d / "ghdl"
+    work.mkdir(exist_ok=True)
+    t0 = time.time()
+    for f in RTL_FILES:
+        _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], d)
+    v = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}",
+              *[f"-g{k}={val}" for k, val in cfg.generics.items()], "--out=verilog", "bt_core_top"], d)
+    (d / "bt_core_top.v").write_text(v)
+    script = f"""read_verilog {d}/bt_core_top.v
+hierarchy -top bt_core_top
+proc
+select -assert-none t:$dlatch t:$adlatch t:$dlatchsr
+design -reset
+read_verilog {d}/bt_core_top.v
+synth_xilinx -family xc7 -top bt_core_top -flatten -noiopad
+select -assert-none t:LDCE t:LDPE
+tee -o {d}/stat.txt stat
+write_json {d}/netlist.json
+read_verilog -lib -specify +/xilinx/cells_sim.v
+tee -o {d}/sta.txt sta
+"""
+    (d / "synth.ys").write_text(script)
+    try:
+        _run(["yosys", "-q", "-l", str(d / "yosys.log"), "-s", str(d / "synth.ys")], d)
+    except SynthError as exc:
+        if "selection is not empty" in str(exc) or "Assertion failed" in (d / "yosys.log").read_text()[-3000:]:
+            raise SynthError(f"{cfg.name}: latch inferred (see {d}/yosys.log)") from None
+        raise
+    stat = (d / "stat.txt").read_text()
+    cells = {m.group(1): int(m.group(2)) for m in re.finditer(r"^\s+(\w+)\s+(\d+)$", stat, re.M)}
+    luts = sum(cells.get(f"LUT{i}", 0) for i in range(1, 7))
+    ffs = sum(cells.get(t, 0) for t in ("FDRE", "FDSE", "FDCE", "FDPE"))
+    ramb36 = cells.get("RAMB36E1", 0)
+    ramb18 = cells.get("RAMB18E1", 0)
+    sta_txt = (d / "sta.txt").read_text()
+    m = re.search(r"Latest arrival time in '\S+' is (\d+)", sta_txt)
+    netlist = json.loads((d / "netlist.json").read_text())
+    depth = logic_depth(netlist, "bt_core_top")
+    rep = {
+        "config": cfg.name, "max_width": cfg.width, "max_height": cfg.height, "features": cfg.features,
+        "generics": cfg.generics, "LUT": luts, "FF": ffs, "RAMB36E1": ramb36, "RAMB18E1": ramb18,
+        "RAMB36_equivalent": ramb36 + ramb18 / 2, "DSP48E1": cells.get("DSP48E1", 0),
+        "CARRY4": cells.get("CARRY4", 0), "LUTRAM": sum(v for k, v in cells.items() if k.startswith("RAM") and
+                                                        not k.startswith("RAMB")),
+        "sta_ps": int(m.group(1)) if m else None, "logic_depth_cells": depth, "seconds": round(time.time() - t0, 1),
+    }
+    rep["percent"] = {"LUT": 100 * luts / XC7Z020["LUT"], "FF": 100 * ffs / XC7Z020["FF"],
+                      "RAMB36": 100 * rep["RAMB36_equivalent"] / XC7Z020["RAMB36"],
+                      "DSP48E1": 100 * rep["DSP48E1"] / XC7Z020["DSP48E1"],
+                      "CARRY4": 100 * rep["CARRY4"] / XC7Z020["CARRY4"]}
+    return rep
+
+
+def markdown(reports: list[dict]) -> str:
+    lines = ["# Synthesis report (XC7Z020, Yosys synth_xilinx, no place and route)", "",
+             "| configuration | LUT | FF | RAMB36 eq. (36/18) | DSP48E1 | CARRY4 | LUTRAM | sta (ps) | logic depth |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in reports:
+        p = r["percent"]
+        lines.append(f"| {r['config']} | {r['LUT']} ({p['LUT']:.1f} %) | {r['FF']} ({p['FF']:.1f} %) | "
+                     f"{r['RAMB36_equivalent']:g} ({r['RAMB36E1']}/{r['RAMB18E1']}, {p['RAMB36']:.1f} %) | "
+                     f"{r['DSP48E1']} ({p['DSP48E1']:.1f} %) | {r['CARRY4']} | {r['LUTRAM']} | {r['sta_ps']} | "
+                     f"{r['logic_depth_cells']} |")
+    lines += ["", "Beside it, the thesis (XC7Z020, 1024x1024, count/bbox/cog/PCA, Xilinx ISE, placed and routed): "
+              f"{THESIS_1024['slices']} slices, {THESIS_1024['RAMB36']} block RAMs, {THESIS_1024['DSP48E1']} DSP "
+              f"slices, {THESIS_1024['MHz']} MHz. LinkRunCCA (1 px/clock, 1024x1024, as measured on this flow by "
+              f"its issue): {LINKRUNCCA['LUT']} LUTs, {LINKRUNCCA['RAMB18']} RAMB18, {LINKRUNCCA['DSP48E1']} DSP48E1, "
+              f"about {LINKRUNCCA['ecp5_MHz']} MHz on nextpnr-ecp5.", "",
+              "What the figures are: cell counts after Yosys mapping (not after placement). `sta` adds the cell "
+              "delays of `cells_sim.v` along the slowest path Yosys finds, without routing: a lower bound, not an "
+              "Fmax. Logic depth counts LUT, MUXF7/8, CARRY4 and INV cells on the longest path between registers, "
+              "RAMs and DSPs.", ""]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    configs = SMOKE if "--smoke" in argv else CONFIGS
+    out = build_dir() / ("synth-smoke" if "--smoke" in argv else "synth")
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        with ThreadPoolExecutor(max_workers=2) as ex:
+            reports = list(ex.map(lambda c: synth_one(c, out), configs))
+    except SynthError as exc:
+        print(f"synth: {exc}", file=sys.stderr)
+        return 1
+    (out / "report.json").write_text(json.dumps({"part": "xc7z020", "reports": reports}, indent=1) + "\n")
+    (out / "report.md").write_text(markdown(reports))
+    print((out / "report.md").read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
