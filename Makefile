@@ -35,3 +35,10 @@ clean:
 
 synth: $(STAMP)
 	$(PY) -m blobtrack.synth
+
+campaign: $(STAMP)
+	$(VENV)/bin/blobtrack campaign --frames 100 --objects 20 --search 200
+	$(PY) -m pytest -m campaign tests
+
+bench: $(STAMP)
+	$(VENV)/bin/blobtrack bench

@@ -186,5 +186,10 @@ def bench(frames, ghdl) -> None:
     run_bench(frames=frames, ghdl=ghdl)
 
 
+from .campaign import campaign_cmd  # noqa: E402
+
+main.add_command(campaign_cmd)
+
+
 if __name__ == "__main__":
     main()

@@ -1,0 +1,208 @@
+# SPDX-License-Identifier: MIT
+"""`blobtrack campaign`: queue and label sizing (thesis table 3.4), exactness and latency on the netlist.
+
+Every frame goes through the Verilator model of the synthesized core sized by thesis equations
+3.25-3.27 for its image size, and is compared with the golden model.
+"""
+from __future__ import annotations
+
+import json
+import statistics
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import click
+import numpy as np
+
+from .images import random_objects, write_pgm
+from .model import Config, region_key, run_frame
+from .rtl import CameraTiming, CoreSize, run_verilator
+
+THESIS_TABLE_3_4 = {  # labels, join queue, finished queue
+    (2046, 2048): (502, 18, 333), (1023, 1024): (261, 10, 173), (510, 512): (139, 6, 89),
+    (255, 256): (73, 4, 49), (126, 128): (38, 2, 26), (126, 1024): (41, 3, 27)}
+THESIS_OBJECTS = (148, 7, 50)
+CFG = Config(threshold=128)
+
+
+@dataclass
+class ClassResult:
+    name: str
+    width: int
+    height: int
+    frames: int = 0
+    mismatches: int = 0
+    overflows: int = 0
+    max_labels: int = 0
+    max_join: int = 0
+    max_fin: int = 0
+    frame_latency: list[int] = field(default_factory=list)
+    region_latency: list[int] = field(default_factory=list)
+    worst_image: str = ""
+
+    def summary(self) -> dict:
+        def stats(v):
+            return {"min": min(v), "median": statistics.median(v), "max": max(v)} if v else None
+        return {"class": self.name, "width": self.width, "height": self.height, "frames": self.frames,
+                "mismatches": self.mismatches, "overflows": self.overflows, "max_labels": self.max_labels,
+                "max_join_queue": self.max_join, "max_finished_queue": self.max_fin,
+                "frame_done_latency": stats(self.frame_latency), "region_latency": stats(self.region_latency),
+                "worst_image": self.worst_image}
+
+
+def noise_binary(rng: np.random.Generator, w: int, h: int) -> np.ndarray:
+    """Salt and pepper with a random threshold, binarised (the thesis' procedure)."""
+    t = int(rng.integers(0, 256))
+    return np.where(rng.integers(0, 256, size=(h, w)) >= t, 255, 0).astype(np.uint8)
+
+
+def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
+              progress=None) -> ClassResult:
+    h, w = images[0].shape
+    res = ClassResult(name, w, h)
+    size = CoreSize(w, h)
+    worst = -1
+    for i in range(0, len(images), batch):
+        chunk = images[i:i + batch]
+        frames = run_verilator(chunk, CFG, CameraTiming(), size=size)
+        for img, fr in zip(chunk, frames):
+            res.frames += 1
+            want = run_frame(img, CFG)
+            if sorted(map(region_key, want.regions)) != sorted(map(region_key, fr.regions)):
+                res.mismatches += 1
+            st = fr.status
+            res.overflows += int(st["overflow"])
+            res.max_labels = max(res.max_labels, st["max_labels"])
+            res.max_join = max(res.max_join, st["max_join_queue"])
+            res.max_fin = max(res.max_fin, st["max_finished_queue"])
+            res.frame_latency.append(st["frame_done_latency"])
+            res.region_latency += fr.latencies
+            if st["max_labels"] > worst:
+                worst = st["max_labels"]
+                path = out / f"worst-{name}-{w}x{h}.pgm"
+                write_pgm(path, img)
+                res.worst_image = str(path)
+        if progress:
+            progress.update(len(chunk))
+    return res
+
+
+def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: int = 128) -> dict:
+    """Hill climbing on a small image: mutations that raise label use or frame-done latency are kept."""
+    rng = np.random.default_rng(seed)
+    best = noise_binary(rng, w, h)
+
+    def score(img):
+        fr = run_verilator([img], CFG, size=CoreSize(w, h))[0]
+        want = run_frame(img, CFG)
+        exact = sorted(map(region_key, want.regions)) == sorted(map(region_key, fr.regions))
+        return (fr.status["max_labels"], fr.status["frame_done_latency"]), exact, fr.status
+
+    best_score, exact, st = score(best)
+    mismatches = int(not exact)
+    for _ in range(iterations):
+        cand = best.copy()
+        ys, xs = rng.integers(0, h, 40), rng.integers(0, w, 40)
+        cand[ys, xs] = 255 - cand[ys, xs]
+        sc, ok, st2 = score(cand)
+        mismatches += int(not ok)
+        if sc >= best_score:
+            best, best_score, st = cand, sc, st2
+    path = out / f"adversarial-search-{w}x{h}.pgm"
+    write_pgm(path, best)
+    return {"image": str(path), "max_labels": best_score[0], "frame_done_latency": best_score[1],
+            "max_join_queue": st["max_join_queue"], "max_finished_queue": st["max_finished_queue"],
+            "iterations": iterations, "mismatches": mismatches, "overflow": st["overflow"]}
+
+
+def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int, out: Path,
+                 seed: int = 1) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    results = []
+    from tqdm import tqdm
+
+    total = n * len(sizes) + objects
+    with tqdm(total=total, desc="campaign", unit="frame") as bar:
+        for w, h in sizes:
+            imgs = [noise_binary(rng, w, h) for _ in range(n)]
+            results.append(run_class("noise", imgs, out, progress=bar))
+        if objects:
+            imgs = [(random_objects(seed * 1000 + i).image >= 1).astype(np.uint8) * 255 for i in range(objects)]
+            results.append(run_class("objects", imgs, out, progress=bar))
+    report = {"frames_per_size": n, "classes": [r.summary() for r in results]}
+    if search:
+        report["adversarial_search"] = adversarial_search(out, search, seed)
+    report["mismatches"] = sum(r.mismatches for r in results) + report.get("adversarial_search", {}).get(
+        "mismatches", 0)
+    report["overflows"] = sum(r.overflows for r in results)
+    (out / "campaign.json").write_text(json.dumps(report, indent=1) + "\n")
+    (out / "campaign.md").write_text(markdown(report))
+    plot(results, out / "latency.png")
+    return report
+
+
+def markdown(rep: dict) -> str:
+    lines = ["# Measurement campaign (Verilator netlist, sizing of thesis eqs. 3.25-3.27)", "",
+             f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
+             f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**.", "",
+             "| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
+             "frame-done latency min/median/max | region latency min/median/max |",
+             "|---|---|---|---|---|---|---|---|"]
+    for c in rep["classes"]:
+        t = THESIS_TABLE_3_4.get((c["width"], c["height"])) if c["class"] == "noise" else THESIS_OBJECTS
+        t = t or ("-", "-", "-")
+        fl, rl = c["frame_done_latency"], c["region_latency"]
+        lines.append(f"| {c['class']} | {c['width']}x{c['height']} | {c['frames']} | {c['max_labels']} ({t[0]}) | "
+                     f"{c['max_join_queue']} ({t[1]}) | {c['max_finished_queue']} ({t[2]}) | "
+                     f"{fl['min']}/{fl['median']}/{fl['max']} | "
+                     + (f"{rl['min']}/{rl['median']}/{rl['max']} |" if rl else "- |"))
+    if "adversarial_search" in rep:
+        a = rep["adversarial_search"]
+        lines += ["", f"Adversarial search ({a['iterations']} mutations of a 126x128 image): labels {a['max_labels']}, "
+                  f"join queue {a['max_join_queue']}, finished queue {a['max_finished_queue']}, frame-done "
+                  f"latency {a['frame_done_latency']} clocks, overflow {a['overflow']}; saved as {a['image']}."]
+    lines += ["", "Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "
+              "below its last row. Queue figures are peak occupancies. Our finished queue holds every label, so "
+              "it cannot overflow; its peak is reported for comparison with the thesis.", ""]
+    return "\n".join(lines)
+
+
+def plot(results: list[ClassResult], path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for r in results:
+        label = f"{r.name} {r.width}x{r.height}"
+        axes[0].hist(r.frame_latency, bins=20, alpha=0.5, label=label)
+        if r.region_latency:
+            axes[1].hist(r.region_latency, bins=40, alpha=0.5, label=label, log=True)
+    axes[0].set_title("frame-done latency (clocks after the last pixel)")
+    axes[1].set_title("region latency (clocks after the row below)")
+    for a in axes:
+        a.legend(fontsize=7)
+        a.set_xlabel("clocks")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+@click.command("campaign")
+@click.option("--frames", "n", type=click.IntRange(1), default=20, show_default=True, help="Frames per size.")
+@click.option("--sizes", default="126x128,255x256,510x512,1023x1024,2046x2048,126x1024", show_default=True)
+@click.option("--objects", type=click.IntRange(0), default=5, show_default=True, help="Random-ellipse frames.")
+@click.option("--search", type=click.IntRange(0), default=50, show_default=True, help="Adversarial mutations.")
+@click.option("--out", type=click.Path(file_okay=False), default="build/campaign", show_default=True)
+@click.option("--seed", type=int, default=1, show_default=True)
+def campaign_cmd(n, sizes, objects, search, out, seed) -> None:
+    """Queue sizing, exactness and latency over many frames (JSON, Markdown, PNG)."""
+    try:
+        size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
+    except ValueError:
+        raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
+    rep = run_campaign(n, size_list, objects, search, Path(out), seed)
+    click.echo((Path(out) / "campaign.md").read_text())
+    if rep["mismatches"] or rep["overflows"]:
+        raise click.ClickException(f"{rep['mismatches']} mismatches, {rep['overflows']} overflowed frames")

@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: MIT
+"""A small measurement campaign: zero mismatches and zero overflows with the default sizing."""
+import json
+
+from blobtrack.campaign import run_campaign
+
+
+def test_small_campaign_is_exact_without_overflow(tmp_path):
+    rep = run_campaign(n=4, sizes=[(126, 128)], objects=0, search=4, out=tmp_path, seed=3)
+    assert rep["mismatches"] == 0
+    assert rep["overflows"] == 0
+    (noise,) = rep["classes"]
+    assert noise["frames"] == 4 and noise["max_labels"] > 0
+    assert noise["frame_done_latency"]["max"] >= noise["frame_done_latency"]["min"] > 0
+    saved = json.loads((tmp_path / "campaign.json").read_text())
+    assert saved["classes"][0]["max_labels"] == noise["max_labels"]
+    assert (tmp_path / "latency.png").stat().st_size > 1000
+    assert "thesis" in (tmp_path / "campaign.md").read_text()
+    assert (tmp_path / "adversarial-search-126x128.pgm").exists()
