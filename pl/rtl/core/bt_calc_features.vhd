@@ -66,6 +66,19 @@ architecture rtl of bt_calc_features is
   begin
     return to_unsigned(i, FW_C);
   end function;
+
+  -- k * v for k in 0..3 with adders (a multiplier here would cost a DSP slice each)
+  function times3(k : natural; v : natural) return natural is
+  begin
+    if k = 1 then
+      return v;
+    elsif k = 2 then
+      return v + v;
+    elsif k = 3 then
+      return v + v + v;
+    end if;
+    return 0;
+  end function;
 begin
   assert MAX_W_G <= 16384 and MAX_H_G <= 16384
     report "bt_calc_features: MAX_W_G and MAX_H_G must be at most 16384" severity failure;
@@ -122,11 +135,11 @@ begin
         f.max_x   := f64(maxx);
         f.min_y   := f64(r2.s1.y);
         f.max_y   := f64(r2.s1.y);
-        f.sum_x   := f64(r2.s1.n * r2.s1.x0 + r2.s1.si);
-        f.sum_y   := f64(r2.s1.n * r2.s1.y);
-        f.sum_xx  := f64(r2.s1.n * r2.x0x0 + 2 * r2.s1.si * r2.s1.x0 + r2.s1.sii);
-        f.sum_yy  := f64(r2.s1.n * r2.yy);
-        f.sum_xy  := f64(r2.s1.n * r2.x0y + r2.s1.si * r2.s1.y);
+        f.sum_x   := f64(times3(r2.s1.n, r2.s1.x0) + r2.s1.si);
+        f.sum_y   := f64(times3(r2.s1.n, r2.s1.y));
+        f.sum_xx  := f64(times3(r2.s1.n, r2.x0x0) + 2 * times3(r2.s1.si, r2.s1.x0) + r2.s1.sii);
+        f.sum_yy  := f64(times3(r2.s1.n, r2.yy));
+        f.sum_xy  := f64(times3(r2.s1.n, r2.x0y) + times3(r2.s1.si, r2.s1.y));
         f.sum_w   := f64(r2.s1.sw);
         f.sum_wx  := f64(r2.x0w + r2.s1.siw);
         f.sum_wy  := f64(r2.yw);
