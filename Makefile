@@ -8,7 +8,7 @@ APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libn
 PYTEST_ARGS ?=
 JOBS ?= 2
 
-.PHONY: setup demo test lint clean campaign bench help synth
+.PHONY: setup demo test lint clean campaign bench help synth regs
 
 help:
 	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
@@ -42,3 +42,6 @@ campaign: $(STAMP)
 
 bench: $(STAMP)
 	$(VENV)/bin/blobtrack bench
+
+regs: $(STAMP)
+	$(PY) -m blobtrack.regmap
