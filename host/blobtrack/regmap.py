@@ -105,7 +105,9 @@ def outputs(reg_list, vhdl_dir: Path, c_dir: Path) -> dict[Path, str]:
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         c = CHeaderGenerator(reg_list, d).create()
-        files[c_dir / "bt_regs.h"] = c.read_text()
+        # drop the generator's time stamp and commit line: the register hash below it identifies the source
+        text = "\n".join(ln for ln in c.read_text().splitlines() if not ln.startswith("// Generated "))
+        files[c_dir / "bt_regs.h"] = f"// {HEADER}\n" + text + "\n"
     files[vhdl_dir / "bt_regs_pkg.vhd"] = vhdl_package(reg_list)
     files[ROOT / "host/blobtrack/regs.py"] = python_module(reg_list)
     files[ROOT / "docs/registers.md"] = markdown(reg_list)
