@@ -1,0 +1,318 @@
+-- SPDX-License-Identifier: MIT
+-- bt_axi_blob: the BLOB core as the processor sees it. AXI4-Lite slave (one clock,
+-- the PS7 general-purpose port's FCLK), registers of docs/registers.md (addresses
+-- from the generated bt_regs_pkg), a result FIFO between the core and the bus, and
+-- two level interrupts. Unmapped or misaligned addresses answer SLVERR; writes to
+-- read-only registers are ignored with OKAY; byte strobes are honoured on every
+-- writable register; a read and a write may complete in the same clock.
+-- Result FIFO: the head region is shown in result[0..35]; command.pop removes it.
+-- A region that finds the FIFO full is counted in fifo_dropped.
+-- Doc: docs/pl/axi.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+use work.bt_regs_pkg.all;
+
+entity bt_axi_blob is
+  generic (
+    MAX_W_G      : positive := 1023;
+    MAX_H_G      : positive := 1024;
+    LABELS_G     : positive := 512;
+    JQ_DEPTH_G   : positive := 128;
+    FIFO_DEPTH_G : positive := 64;
+    ADDR_W_G     : positive := 8
+  );
+  port (
+    s_axi_aclk    : in  std_logic;
+    s_axi_aresetn : in  std_logic;
+    s_axi_awaddr  : in  std_logic_vector(ADDR_W_G - 1 downto 0);
+    s_axi_awprot  : in  std_logic_vector(2 downto 0);
+    s_axi_awvalid : in  std_logic;
+    s_axi_awready : out std_logic;
+    s_axi_wdata   : in  std_logic_vector(31 downto 0);
+    s_axi_wstrb   : in  std_logic_vector(3 downto 0);
+    s_axi_wvalid  : in  std_logic;
+    s_axi_wready  : out std_logic;
+    s_axi_bresp   : out std_logic_vector(1 downto 0);
+    s_axi_bvalid  : out std_logic;
+    s_axi_bready  : in  std_logic;
+    s_axi_araddr  : in  std_logic_vector(ADDR_W_G - 1 downto 0);
+    s_axi_arprot  : in  std_logic_vector(2 downto 0);
+    s_axi_arvalid : in  std_logic;
+    s_axi_arready : out std_logic;
+    s_axi_rdata   : out std_logic_vector(31 downto 0);
+    s_axi_rresp   : out std_logic_vector(1 downto 0);
+    s_axi_rvalid  : out std_logic;
+    s_axi_rready  : in  std_logic;
+    -- camera stream in the same clock (bt_zed_top crosses it from the camera clock)
+    cam_fv        : in  std_logic;
+    cam_lv        : in  std_logic;
+    cam_dv        : in  std_logic;
+    cam_data      : in  std_logic_vector(23 downto 0);
+    cam_keep      : in  std_logic_vector(2 downto 0);
+    test_pattern  : out std_logic;  -- control.test_pattern, for the top's stream selector
+    irq_region    : out std_logic;
+    irq_frame     : out std_logic
+  );
+end entity;
+
+architecture rtl of bt_axi_blob is
+  constant RES_W_C : positive := 17 * 64 + 64;
+  subtype word_t is std_logic_vector(31 downto 0);
+
+  signal rst, core_rst : std_logic;
+  -- registers
+  signal r_control, r_threshold, r_weight, r_min, r_max, r_roi0, r_roi1 : word_t;
+  signal st_sticky : std_logic_vector(8 downto 2) := (others => '0');
+  signal irq_frame_st : std_logic := '0';
+  signal cycles, cyc_start, cyc_end, frames, last_regions, dropped : unsigned(31 downto 0) := (others => '0');
+  signal soft_rst, pop : std_logic := '0';
+  -- core
+  signal o_valid, o_dropped, o_done : std_logic;
+  signal o_feat : feat_t;
+  signal o_status : frame_status_t;
+  signal fv_q : std_logic := '0';
+  -- result FIFO
+  signal f_push, f_full, f_valid, f_pop : std_logic;
+  signal f_din, f_dout : std_logic_vector(RES_W_C - 1 downto 0);
+  signal f_level : unsigned(15 downto 0);
+  -- AXI
+  signal aw_ok, w_ok, b_v, r_v : std_logic := '0';
+  signal b_resp, r_resp : std_logic_vector(1 downto 0) := "00";
+  signal r_data : word_t := (others => '0');
+  signal do_write, do_read : std_logic;
+
+  function clamp16(v : std_logic_vector(15 downto 0); m : natural) return std_logic_vector is
+  begin
+    if to_integer(unsigned(v)) > m then
+      return std_logic_vector(to_unsigned(m, 16));
+    end if;
+    return v;
+  end function;
+
+  function strobe(old, new_v : word_t; strb : std_logic_vector(3 downto 0)) return word_t is
+    variable r : word_t := old;
+  begin
+    for i in 0 to 3 loop
+      if strb(i) = '1' then
+        r(8 * i + 7 downto 8 * i) := new_v(8 * i + 7 downto 8 * i);
+      end if;
+    end loop;
+    return r;
+  end function;
+
+  function feat_word(f : std_logic_vector(RES_W_C - 1 downto 0); i : natural) return word_t is
+  begin
+    return f(32 * i + 31 downto 32 * i);
+  end function;
+begin
+  rst      <= not s_axi_aresetn;  -- the one inversion of the active-low reset
+  core_rst <= rst or soft_rst;
+
+  u_core : entity work.bt_core_top
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G)
+    port map (Clk => s_axi_aclk, Rst => core_rst, In_FrameValid => cam_fv, In_LineValid => cam_lv,
+              In_DataValid => cam_dv, In_Data => cam_data, In_Keep => cam_keep,
+              Cfg_Enable => r_control(BT_CONTROL_ENABLE_LSB_C),
+              Cfg_Threshold => unsigned(r_threshold(7 downto 0)),
+              Cfg_WeightOffs => r_weight(BT_WEIGHT_MODE_OFFSET_LSB_C),
+              Cfg_MinCount => unsigned(r_min), Cfg_MaxCount => unsigned(r_max),
+              Cfg_RoiX0 => unsigned(r_roi0(15 downto 0)), Cfg_RoiY0 => unsigned(r_roi0(31 downto 16)),
+              Cfg_RoiX1 => unsigned(r_roi1(15 downto 0)), Cfg_RoiY1 => unsigned(r_roi1(31 downto 16)),
+              Out_Valid => o_valid, Out_Dropped => o_dropped, Out_Feat => o_feat, Out_FrameDone => o_done,
+              Out_Status => o_status);
+
+  -- result FIFO: 17 features (64 bits each), the emission cycle and the frame number
+  f_din  <= std_logic_vector(frames) & std_logic_vector(cycles)
+            & std_logic_vector(o_feat.max_xmy) & std_logic_vector(o_feat.min_xmy)
+            & std_logic_vector(o_feat.max_xpy) & std_logic_vector(o_feat.min_xpy)
+            & std_logic_vector(o_feat.sum_wy) & std_logic_vector(o_feat.sum_wx) & std_logic_vector(o_feat.sum_w)
+            & std_logic_vector(o_feat.sum_xy) & std_logic_vector(o_feat.sum_yy) & std_logic_vector(o_feat.sum_xx)
+            & std_logic_vector(o_feat.sum_y) & std_logic_vector(o_feat.sum_x)
+            & std_logic_vector(o_feat.max_y) & std_logic_vector(o_feat.min_y)
+            & std_logic_vector(o_feat.max_x) & std_logic_vector(o_feat.min_x) & std_logic_vector(o_feat.count);
+  f_push <= o_valid;
+  f_pop  <= pop or soft_rst;
+
+  u_results : entity work.bt_fifo
+    generic map (WIDTH_G => RES_W_C, DEPTH_G => FIFO_DEPTH_G)
+    port map (Clk => s_axi_aclk, Rst => core_rst, In_Push => f_push, In_Data => f_din, In_Full => f_full,
+              Out_Valid => f_valid, Out_Data => f_dout, Out_Pop => f_pop, Level => f_level);
+
+  -- AXI4-Lite: a write completes when address and data have both arrived and no response is pending
+  do_write <= s_axi_awvalid and s_axi_wvalid and not b_v;
+  do_read  <= s_axi_arvalid and not r_v;
+  s_axi_awready <= do_write;
+  s_axi_wready  <= do_write;
+  s_axi_arready <= do_read;
+  s_axi_bvalid  <= b_v;
+  s_axi_bresp   <= b_resp;
+  s_axi_rvalid  <= r_v;
+  s_axi_rresp   <= r_resp;
+  s_axi_rdata   <= r_data;
+
+  p_regs : process (s_axi_aclk)
+    variable wa, ra : natural;
+    variable wd, rd : word_t;
+    variable ok : boolean;
+    variable v : word_t;
+  begin
+    if rising_edge(s_axi_aclk) then
+      soft_rst <= '0';
+      pop      <= '0';
+      cycles   <= cycles + 1;
+      fv_q     <= cam_fv;
+      if cam_fv = '1' and fv_q = '0' then
+        cyc_start <= cycles;
+      end if;
+      if o_valid = '1' and f_full = '1' then
+        dropped <= dropped + 1;
+      end if;
+      if o_done = '1' then
+        frames       <= frames + 1;
+        cyc_end      <= cycles;
+        last_regions <= o_status.regions;
+        irq_frame_st <= '1';
+        st_sticky(BT_STATUS_FRAME_DONE_LSB_C) <= '1';
+        if o_status.flags.pool_exhausted = '1' then st_sticky(BT_STATUS_POOL_EXHAUSTED_LSB_C) <= '1'; end if;
+        if o_status.flags.join_overflow = '1' then st_sticky(BT_STATUS_JOIN_OVERFLOW_LSB_C) <= '1'; end if;
+        if o_status.flags.too_large = '1' then st_sticky(BT_STATUS_TOO_LARGE_LSB_C) <= '1'; end if;
+        if o_status.flags.truncated = '1' then st_sticky(BT_STATUS_TRUNCATED_LSB_C) <= '1'; end if;
+        if o_status.flags.line_length = '1' then st_sticky(BT_STATUS_LINE_LENGTH_LSB_C) <= '1'; end if;
+        if o_status.flags.no_lines = '1' then st_sticky(BT_STATUS_NO_LINES_LSB_C) <= '1'; end if;
+      end if;
+
+      -- write channel
+      if b_v = '1' and s_axi_bready = '1' then
+        b_v <= '0';
+      end if;
+      if do_write = '1' then
+        wa := to_integer(unsigned(s_axi_awaddr));
+        wd := s_axi_wdata;
+        ok := s_axi_awaddr(1 downto 0) = "00" and wa < 4 * BT_REG_COUNT_C;
+        if ok then
+          if wa = BT_CONTROL_ADDR_C then
+            r_control <= strobe(r_control, wd, s_axi_wstrb) and x"0000000F";
+          elsif wa = BT_THRESHOLD_ADDR_C then
+            r_threshold <= strobe(r_threshold, wd, s_axi_wstrb) and x"000000FF";
+          elsif wa = BT_WEIGHT_MODE_ADDR_C then
+            r_weight <= strobe(r_weight, wd, s_axi_wstrb) and x"00000001";
+          elsif wa = BT_MIN_COUNT_ADDR_C then
+            v := strobe(r_min, wd, s_axi_wstrb);
+            if unsigned(v) > unsigned(r_max) then v := r_max; end if;  -- clamped to max_count
+            r_min <= v;
+          elsif wa = BT_MAX_COUNT_ADDR_C then
+            v := strobe(r_max, wd, s_axi_wstrb);
+            if unsigned(v) < unsigned(r_min) then v := r_min; end if;  -- clamped to min_count
+            r_max <= v;
+          elsif wa = BT_ROI_START_ADDR_C then
+            v := strobe(r_roi0, wd, s_axi_wstrb);
+            r_roi0 <= clamp16(v(31 downto 16), MAX_H_G - 1) & clamp16(v(15 downto 0), MAX_W_G - 1);
+          elsif wa = BT_ROI_END_ADDR_C then
+            v := strobe(r_roi1, wd, s_axi_wstrb);
+            r_roi1 <= clamp16(v(31 downto 16), MAX_H_G - 1) & clamp16(v(15 downto 0), MAX_W_G - 1);
+          elsif wa = BT_COMMAND_ADDR_C then
+            if s_axi_wstrb(0) = '1' then
+              soft_rst <= wd(BT_COMMAND_SOFT_RESET_LSB_C);
+              pop      <= wd(BT_COMMAND_POP_LSB_C) and f_valid;
+            end if;
+          elsif wa = BT_STATUS_ADDR_C then  -- write 1 to clear the sticky bits
+            for i in st_sticky'range loop
+              if s_axi_wstrb(i / 8) = '1' and wd(i) = '1' then
+                st_sticky(i) <= '0';
+              end if;
+            end loop;
+          elsif wa = BT_IRQ_STATUS_ADDR_C then
+            if s_axi_wstrb(0) = '1' and wd(BT_IRQ_STATUS_FRAME_DONE_LSB_C) = '1' then
+              irq_frame_st <= '0';
+            end if;
+          end if;
+          b_resp <= "00";
+        else
+          b_resp <= "10";  -- SLVERR: unmapped or misaligned
+        end if;
+        b_v <= '1';
+      end if;
+
+      -- read channel
+      if r_v = '1' and s_axi_rready = '1' then
+        r_v <= '0';
+      end if;
+      if do_read = '1' then
+        ra := to_integer(unsigned(s_axi_araddr));
+        rd := (others => '0');
+        ok := s_axi_araddr(1 downto 0) = "00" and ra < 4 * BT_REG_COUNT_C;
+        if ra = BT_ID_ADDR_C then
+          rd := BT_ID_RESET_C;
+        elsif ra = BT_VERSION_ADDR_C then
+          rd := BT_VERSION_RESET_C;
+        elsif ra = BT_SIZE_ADDR_C then
+          rd := std_logic_vector(to_unsigned(MAX_H_G, 16)) & std_logic_vector(to_unsigned(MAX_W_G, 16));
+        elsif ra = BT_CONTROL_ADDR_C then
+          rd := r_control;
+        elsif ra = BT_THRESHOLD_ADDR_C then
+          rd := r_threshold;
+        elsif ra = BT_WEIGHT_MODE_ADDR_C then
+          rd := r_weight;
+        elsif ra = BT_MIN_COUNT_ADDR_C then
+          rd := r_min;
+        elsif ra = BT_MAX_COUNT_ADDR_C then
+          rd := r_max;
+        elsif ra = BT_ROI_START_ADDR_C then
+          rd := r_roi0;
+        elsif ra = BT_ROI_END_ADDR_C then
+          rd := r_roi1;
+        elsif ra = BT_STATUS_ADDR_C then
+          rd(BT_STATUS_FIFO_EMPTY_LSB_C) := not f_valid;
+          rd(BT_STATUS_FIFO_FULL_LSB_C) := f_full;
+          rd(8 downto 2) := st_sticky;
+          rd(BT_STATUS_FIFO_LEVEL_LSB_C + 15 downto BT_STATUS_FIFO_LEVEL_LSB_C) := std_logic_vector(f_level);
+        elsif ra = BT_IRQ_STATUS_ADDR_C then
+          rd(BT_IRQ_STATUS_REGION_AVAILABLE_LSB_C) := f_valid;
+          rd(BT_IRQ_STATUS_FRAME_DONE_LSB_C) := irq_frame_st;
+        elsif ra = BT_CYCLE_COUNTER_ADDR_C then
+          rd := std_logic_vector(cycles);
+        elsif ra = BT_CYCLE_FRAME_START_ADDR_C then
+          rd := std_logic_vector(cyc_start);
+        elsif ra = BT_CYCLE_FRAME_END_ADDR_C then
+          rd := std_logic_vector(cyc_end);
+        elsif ra = BT_FRAME_COUNTER_ADDR_C then
+          rd := std_logic_vector(frames);
+        elsif ra = BT_LAST_FRAME_REGIONS_ADDR_C then
+          rd := std_logic_vector(last_regions);
+        elsif ra = BT_FIFO_DROPPED_ADDR_C then
+          rd := std_logic_vector(dropped);
+        elsif ra >= BT_RESULT_BASE_ADDR_C and ra < BT_RESULT_BASE_ADDR_C + 4 * BT_RESULT_LENGTH_C then
+          rd := feat_word(f_dout, (ra - BT_RESULT_BASE_ADDR_C) / 4);
+        end if;
+        r_data <= rd;
+        r_resp <= "00" when ok else "10";
+        r_v    <= '1';
+      end if;
+
+      if rst = '1' then
+        r_control   <= BT_CONTROL_RESET_C;
+        r_threshold <= BT_THRESHOLD_RESET_C;
+        r_weight    <= BT_WEIGHT_MODE_RESET_C;
+        r_min       <= BT_MIN_COUNT_RESET_C;
+        r_max       <= BT_MAX_COUNT_RESET_C;
+        r_roi0      <= BT_ROI_START_RESET_C;
+        r_roi1      <= clamp16(BT_ROI_END_RESET_C(31 downto 16), MAX_H_G - 1)
+                       & clamp16(BT_ROI_END_RESET_C(15 downto 0), MAX_W_G - 1);
+        st_sticky   <= (others => '0');
+        irq_frame_st <= '0';
+        cycles <= (others => '0'); cyc_start <= (others => '0'); cyc_end <= (others => '0');
+        frames <= (others => '0'); last_regions <= (others => '0'); dropped <= (others => '0');
+        b_v <= '0';
+        r_v <= '0';
+        soft_rst <= '0';
+        pop <= '0';
+      end if;
+    end if;
+  end process;
+
+  test_pattern <= r_control(BT_CONTROL_TEST_PATTERN_LSB_C);
+  irq_region   <= r_control(BT_CONTROL_IRQ_REGION_ENABLE_LSB_C) and f_valid;
+  irq_frame    <= r_control(BT_CONTROL_IRQ_FRAME_ENABLE_LSB_C) and irq_frame_st;
+end architecture;
