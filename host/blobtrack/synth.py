@@ -33,9 +33,13 @@ class SynthConfig:
     width: int
     height: int
     features: str  # "thesis" (count, bbox, cog, moments) or "all"
+    top: str = "bt_core_top"
 
     @property
     def generics(self) -> dict:
+        if self.top == "bt_zed_top":
+            return {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
+                    "JQ_G": max(self.width // 8, 32)}
         g = {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
              "JQ_DEPTH_G": max(self.width // 8, 32)}
         if self.features == "thesis":
@@ -44,8 +48,11 @@ class SynthConfig:
 
 
 CONFIGS = [SynthConfig(f"{s}x{s}-{f}", s, s, f) for s in (512, 1024, 2048, 4096) for f in ("thesis",)] + \
-          [SynthConfig("1024x1024-all", 1024, 1024, "all")]
-SMOKE = [SynthConfig("8x5-all", 8, 5, "all")]
+          [SynthConfig("1024x1024-all", 1024, 1024, "all"),
+           SynthConfig("zedboard-top-1023x1024", 1023, 1024, "all", top="bt_zed_top")]
+SMOKE = [SynthConfig("8x5-all", 8, 5, "all"), SynthConfig("zedboard-top-30x20", 30, 20, "all", top="bt_zed_top")]
+TOP_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/axi/bt_axi_blob.vhd", "pl/rtl/video/bt_cdc_fifo.vhd",
+             "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd", "pl/rtl/top/bt_zed_top.vhd"]
 
 
 class SynthError(RuntimeError):
@@ -98,18 +105,20 @@ def synth_one(cfg: SynthConfig, out: Path) -> dict:
     work = d / "ghdl"
     work.mkdir(exist_ok=True)
     t0 = time.time()
-    for f in RTL_FILES:
+    for f in RTL_FILES + (TOP_FILES if cfg.top == "bt_zed_top" else []):
         _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], d)
     v = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}",
-              *[f"-g{k}={val}" for k, val in cfg.generics.items()], "--out=verilog", "bt_core_top"], d)
+              *[f"-g{k}={val}" for k, val in cfg.generics.items()], "--out=verilog", cfg.top], d)
     (d / "bt_core_top.v").write_text(v)
+    top = cfg.top
+    iopad = "" if top == "bt_zed_top" else " -noiopad"
     script = f"""read_verilog {d}/bt_core_top.v
-hierarchy -top bt_core_top
+hierarchy -top {top}
 proc
 select -assert-none t:$dlatch t:$adlatch t:$dlatchsr
 design -reset
 read_verilog {d}/bt_core_top.v
-synth_xilinx -family xc7 -top bt_core_top -flatten -noiopad
+synth_xilinx -family xc7 -top {top} -flatten{iopad}
 select -assert-none t:LDCE t:LDPE
 tee -o {d}/stat.txt stat
 write_json {d}/netlist.json
@@ -132,7 +141,7 @@ tee -o {d}/sta.txt sta
     sta_txt = (d / "sta.txt").read_text()
     m = re.search(r"Latest arrival time in '\S+' is (\d+)", sta_txt)
     netlist = json.loads((d / "netlist.json").read_text())
-    depth = logic_depth(netlist, "bt_core_top")
+    depth = logic_depth(netlist, top)
     rep = {
         "config": cfg.name, "max_width": cfg.width, "max_height": cfg.height, "features": cfg.features,
         "generics": cfg.generics, "LUT": luts, "FF": ffs, "RAMB36E1": ramb36, "RAMB18E1": ramb18,

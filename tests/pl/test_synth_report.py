@@ -13,10 +13,12 @@ def test_synth_smoke_report_is_complete(tmp_path):
     assert res.returncode == 0, res.stderr[-2000:]
     rep = json.loads((tmp_path / "synth-smoke" / "report.json").read_text())
     assert rep["part"] == "xc7z020"
-    (r,) = rep["reports"]
+    core, top = rep["reports"]
+    assert top["config"].startswith("zedboard-top") and top["LUT"] > core["LUT"]
+    r = core
     for key in ("LUT", "FF", "RAMB36E1", "RAMB18E1", "RAMB36_equivalent", "DSP48E1", "CARRY4", "sta_ps",
                 "logic_depth_cells", "percent"):
         assert r[key] is not None, key
     assert r["LUT"] > 0 and r["FF"] > 0 and r["logic_depth_cells"] > 0 and r["sta_ps"] > 0
     md = (tmp_path / "synth-smoke" / "report.md").read_text()
-    assert "8x5-all" in md and "1832 slices" in md and "cell delays" in md
+    assert "8x5-all" in md and "zedboard-top" in md and "1832 slices" in md and "cell delays" in md

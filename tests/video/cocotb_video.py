@@ -123,3 +123,28 @@ async def bayer_grey_matches_numpy(dut):
     task.kill()
     want = bayer_grey(img).ravel().tolist()
     assert out == want
+
+
+@cocotb.test()
+async def test_pattern_frames_match_python(dut):
+    if "BT_PATTERN" not in os.environ:
+        return
+    from blobtrack.images.generators import test_pattern
+
+    w, h = int(os.environ["BT_W"]), int(os.environ["BT_H"])
+    cocotb.start_soon(Clock(dut.Clk, 10, unit="ns").start())
+    dut.Rst.value = 1
+    dut.Enable.value = 1
+    await ClockCycles(dut.Clk, 3)
+    dut.Rst.value = 0
+    for f in range(3):
+        px = []
+        while not int(dut.Out_Fv.value):
+            await RisingEdge(dut.Clk)
+        while int(dut.Out_Fv.value):
+            await RisingEdge(dut.Clk)
+            if int(dut.Out_Dv.value):
+                v, keep = int(dut.Out_Data.value), int(dut.Out_Keep.value)
+                px += [(v >> (8 * i)) & 0xFF for i in range(3) if keep >> i & 1]
+        want = test_pattern(f, w, h, spots=3, size=5).image
+        assert np.array_equal(np.array(px, np.uint8).reshape(h, w), want), f"frame {f}"

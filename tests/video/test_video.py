@@ -31,3 +31,9 @@ def test_cdc_fifo_delivers_every_pixel_once(tmp_path, cam_ns, core_ns, dv_prob):
 def test_bayer_grey_matches_numpy(tmp_path):
     run(tmp_path, "bt_bayer_grey", [ROOT / "pl/rtl/video/bt_bayer_grey.vhd"], {"MAX_W_G": 12},
         {"BT_BAYER": "1"}, "bayer_grey_matches_numpy")
+
+
+def test_test_pattern_matches_python(tmp_path):
+    run(tmp_path, "bt_test_pattern", [ROOT / "pl/rtl/video/bt_test_pattern.vhd"],
+        {"WIDTH_G": 40, "HEIGHT_G": 30, "SPOTS_G": 3, "SIZE_G": 5, "FRAME_GAP_G": 10},
+        {"BT_PATTERN": "1", "BT_W": "40", "BT_H": "30"}, "test_pattern_frames_match_python")

@@ -208,3 +208,15 @@ def generate(kind: str, seed: int = 0, width: int | None = None, height: int | N
         names = [name] if name else sorted(ADVERSARIAL)
         return [adversarial(n) for n in names]
     raise KeyError(f"unknown image class {kind!r}; known: {', '.join(CLASSES)}")
+
+
+def test_pattern(frame: int, width: int = 255, height: int = 256, spots: int = 4, size: int = 6) -> Scene:
+    """The frames of the PL's built-in test-pattern generator (pl/rtl/video/bt_test_pattern.vhd)."""
+    img = np.zeros((height, width), np.uint8)
+    truth = []
+    for k in range(spots):
+        x = (11 + 37 * k + 3 * frame) % (width - size)
+        y = (7 + 23 * k + 2 * frame) % (height - size)
+        img[y:y + size, x:x + size] = 250
+        truth.append((x + (size - 1) / 2, y + (size - 1) / 2))
+    return Scene(f"pattern-{width}x{height}-f{frame}", img, 128, truth)

@@ -1,0 +1,51 @@
+# SPDX-License-Identifier: MIT
+# ZedBoard (XC7Z020-1CLG484) constraints for bt_zed_top.
+# The PS7 pins (DDR, MIO, PS_CLK/PORB/SRSTB) are fixed by the package and need no constraints here.
+#
+# CameraLink base input: a DS90CR288A-class channel-link receiver on an FMC LPC add-on board.
+# THIS PINOUT IS THE ONE PART A USER ADAPTS: it follows one add-on's wiring of the receiver's
+# parallel outputs to FMC LA pairs (single-ended, LVCMOS25 at VADJ = 2.5 V). Check your board's
+# schematic and edit the PACKAGE_PIN lines; keep the clock on a clock-capable (_CC) pin.
+
+# receiver clock output (RxCLK OUT) -> FMC LA00_CC_P
+set_property -dict {PACKAGE_PIN M19 IOSTANDARD LVCMOS25} [get_ports cl_clk]
+create_clock -name cl_clk -period 11.764 [get_ports cl_clk]
+
+# control bits: FVAL, LVAL, DVAL
+set_property -dict {PACKAGE_PIN N19 IOSTANDARD LVCMOS25} [get_ports cl_fval]
+set_property -dict {PACKAGE_PIN N20 IOSTANDARD LVCMOS25} [get_ports cl_lval]
+set_property -dict {PACKAGE_PIN P17 IOSTANDARD LVCMOS25} [get_ports cl_dval]
+
+# 24 data bits, ports A (7:0), B (15:8), C (23:16) of CameraLink base
+set_property -dict {PACKAGE_PIN P18 IOSTANDARD LVCMOS25} [get_ports {cl_data[0]}]
+set_property -dict {PACKAGE_PIN N22 IOSTANDARD LVCMOS25} [get_ports {cl_data[1]}]
+set_property -dict {PACKAGE_PIN P22 IOSTANDARD LVCMOS25} [get_ports {cl_data[2]}]
+set_property -dict {PACKAGE_PIN M21 IOSTANDARD LVCMOS25} [get_ports {cl_data[3]}]
+set_property -dict {PACKAGE_PIN M22 IOSTANDARD LVCMOS25} [get_ports {cl_data[4]}]
+set_property -dict {PACKAGE_PIN J18 IOSTANDARD LVCMOS25} [get_ports {cl_data[5]}]
+set_property -dict {PACKAGE_PIN K18 IOSTANDARD LVCMOS25} [get_ports {cl_data[6]}]
+set_property -dict {PACKAGE_PIN L21 IOSTANDARD LVCMOS25} [get_ports {cl_data[7]}]
+set_property -dict {PACKAGE_PIN L22 IOSTANDARD LVCMOS25} [get_ports {cl_data[8]}]
+set_property -dict {PACKAGE_PIN T16 IOSTANDARD LVCMOS25} [get_ports {cl_data[9]}]
+set_property -dict {PACKAGE_PIN T17 IOSTANDARD LVCMOS25} [get_ports {cl_data[10]}]
+set_property -dict {PACKAGE_PIN J21 IOSTANDARD LVCMOS25} [get_ports {cl_data[11]}]
+set_property -dict {PACKAGE_PIN J22 IOSTANDARD LVCMOS25} [get_ports {cl_data[12]}]
+set_property -dict {PACKAGE_PIN R20 IOSTANDARD LVCMOS25} [get_ports {cl_data[13]}]
+set_property -dict {PACKAGE_PIN R21 IOSTANDARD LVCMOS25} [get_ports {cl_data[14]}]
+set_property -dict {PACKAGE_PIN R19 IOSTANDARD LVCMOS25} [get_ports {cl_data[15]}]
+set_property -dict {PACKAGE_PIN T19 IOSTANDARD LVCMOS25} [get_ports {cl_data[16]}]
+set_property -dict {PACKAGE_PIN N17 IOSTANDARD LVCMOS25} [get_ports {cl_data[17]}]
+set_property -dict {PACKAGE_PIN N18 IOSTANDARD LVCMOS25} [get_ports {cl_data[18]}]
+set_property -dict {PACKAGE_PIN P20 IOSTANDARD LVCMOS25} [get_ports {cl_data[19]}]
+set_property -dict {PACKAGE_PIN P21 IOSTANDARD LVCMOS25} [get_ports {cl_data[20]}]
+set_property -dict {PACKAGE_PIN L17 IOSTANDARD LVCMOS25} [get_ports {cl_data[21]}]
+set_property -dict {PACKAGE_PIN M17 IOSTANDARD LVCMOS25} [get_ports {cl_data[22]}]
+set_property -dict {PACKAGE_PIN K19 IOSTANDARD LVCMOS25} [get_ports {cl_data[23]}]
+
+# two of the user LEDs: LD0 frame-done interrupt, LD1 camera FIFO overflow
+set_property -dict {PACKAGE_PIN T22 IOSTANDARD LVCMOS33} [get_ports {led[0]}]
+set_property -dict {PACKAGE_PIN T21 IOSTANDARD LVCMOS33} [get_ports {led[1]}]
+
+# the camera and core clocks are unrelated; the FIFO's Gray pointers cross with two registers
+set_clock_groups -asynchronous -group [get_clocks cl_clk] -group [get_clocks -of_objects [get_pins u_bufg_core/O]]
+set_max_delay -datapath_only 8.0 -from [get_clocks cl_clk] -to [get_clocks -of_objects [get_pins u_bufg_core/O]]
