@@ -213,9 +213,12 @@ async def random_bus_delays_and_simultaneous_access(dut):
     r = cocotb.start_soon(tb.rd("id"))
     await w
     assert await r == 0x424C4F42
-    await streamer
+    # pop regions while the frame is still streaming in
+    got = []
+    while not streamer.done():
+        got += await tb.pop_all()
     await tb.wait_frames(1)
-    got = await tb.pop_all()
+    got += await tb.pop_all()
     want = run_frame(img, Config(threshold=140))
     got_keys = collections.Counter(map(region_key, got))
     want_keys = collections.Counter(map(region_key, want.regions))
