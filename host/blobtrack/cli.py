@@ -2,7 +2,6 @@
 """The ``blobtrack`` command line."""
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 

@@ -55,7 +55,7 @@ def python_module(reg_list) -> str:
 
 
 def markdown(reg_list) -> str:
-    lines = [f"# Register map", "", f"<!-- {HEADER} -->", "",
+    lines = ["# Register map", "", f"<!-- {HEADER} -->", "",
              "AXI4-Lite, 32-bit registers, byte addresses. Modes: `r` read, `r_w` read/write, `wpulse` write "
              "(one-clock pulse), `r_wpulse` read, and a write pulses (used for write-1-to-clear).", "",
              "| address | name | mode | reset | description |", "|---|---|---|---|---|"]

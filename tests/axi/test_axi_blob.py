@@ -3,7 +3,6 @@
 import os
 from pathlib import Path
 
-import pytest
 
 from blobtrack.rtl.ghdl import ROOT, RTL_FILES
 

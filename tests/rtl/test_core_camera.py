@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: MIT
 """The virtual camera's options and the first-pass label map writer."""
-import numpy as np
 
 from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config, connectivity_mask, foreground, run_frame

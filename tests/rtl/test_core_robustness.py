@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: MIT
 """Overflow and malformed frames: a status flag, no hang, and the next frame exact."""
 import numpy as np
-import pytest
 
 from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config, run_frame

@@ -131,6 +131,30 @@ def _signed64(v: int) -> int:
     return v - (1 << 64) if v >= 1 << 63 else v
 
 
+def default_size(images) -> CoreSize:
+    """The smallest core that takes every image."""
+    shapes = [im.shape for im in images if im is not None]
+    return CoreSize(max(3, max(w for _, w in shapes)) if shapes else 3,
+                    max(1, max(h for h, _ in shapes)) if shapes else 1)
+
+
+def write_frame_list(images, commands: list[str] | None, d: Path) -> Path:
+    """The camera's frame list (one command per image, images written as PGM), shared by the engines."""
+    lines = []
+    for i, im in enumerate(images):
+        cmd = commands[i] if commands else "frame"
+        if cmd == "empty":
+            lines.append("empty")
+            continue
+        p = d / f"f{i}.pgm"
+        write_pgm(p, np.ascontiguousarray(im, dtype=np.uint8))
+        word, *args = cmd.split()
+        lines.append(" ".join([word, str(p), *args]))
+    path = d / "frames.lst"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
 def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
              size: CoreSize | None = None, commands: list[str] | None = None, check: bool = True,
              labelmap: Path | None = None, timeout: float = 3600.0,
@@ -141,26 +165,13 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
     ``commands`` may replace the plain frame list with camera commands (``frame``, ``trunc R B``,
     ``ragged``, ``empty``), one per image (``empty`` takes no image: pass None there).
     """
-    shapes = [im.shape for im in images if im is not None]
-    if size is None:
-        size = CoreSize(max(3, max(w for _, w in shapes)) if shapes else 3,
-                        max(1, max(h for h, _ in shapes)) if shapes else 1)
+    size = size or default_size(images)
     exe = compile_tb()
     run_root = build_dir() / "runs"
     run_root.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=run_root) as d:
         d = Path(d)
-        lines = []
-        for i, im in enumerate(images):
-            cmd = commands[i] if commands else "frame"
-            if cmd == "empty":
-                lines.append("empty")
-                continue
-            p = d / f"f{i}.pgm"
-            write_pgm(p, np.ascontiguousarray(im, dtype=np.uint8))
-            word, *args = cmd.split()
-            lines.append(" ".join([word, str(p), *args]))
-        (d / "frames.lst").write_text("\n".join(lines) + "\n")
+        write_frame_list(images, commands, d)
         roi = cfg.roi or (0, 0, 65535, 65535)
         gen = {
             "LIST_FILE": str(d / "frames.lst"), "OUT_FILE": str(d / "out.txt"),

@@ -4,15 +4,14 @@ from __future__ import annotations
 
 import hashlib
 import shutil
-import subprocess
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from ..images import write_pgm
 from ..model import Config
-from .ghdl import RTL_FILES, ROOT, CameraTiming, CoreSize, RtlFrame, SimulationError, _parse, _run, build_dir
+from .ghdl import (RTL_FILES, ROOT, CameraTiming, CoreSize, RtlFrame, SimulationError, _parse, _run, build_dir,
+                   default_size, write_frame_list)
 
 HARNESS = ["pl/verilator/bt_vsim.cpp", "pl/verilator/bt_vsim_main.cpp", "pl/verilator/bt_vsim.h"]
 
@@ -71,27 +70,13 @@ def run_verilator(images: list[np.ndarray], cfg: Config, timing: CameraTiming = 
                   size: CoreSize | None = None, commands: list[str] | None = None,
                   stats: dict | None = None, timeout: float = 3600.0) -> list[RtlFrame]:
     """Stream images back to back through the Verilator model; same results as run_ghdl."""
-    shapes = [im.shape for im in images if im is not None]
-    if size is None:
-        size = CoreSize(max(3, max(w for _, w in shapes)) if shapes else 3,
-                        max(1, max(h for h, _ in shapes)) if shapes else 1)
+    size = size or default_size(images)
     exe = build(size)
     run_root = build_dir() / "runs"
     run_root.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=run_root) as d:
         d = Path(d)
-        lines = []
-        for i, im in enumerate(list(images) * timing.repeat):
-            cmd = commands[i % len(images)] if commands else "frame"
-            if cmd == "empty":
-                lines.append("empty")
-                continue
-            p = d / f"f{i % len(images)}.pgm"
-            if not p.exists():
-                write_pgm(p, np.ascontiguousarray(im, dtype=np.uint8))
-            word, *args = cmd.split()
-            lines.append(" ".join([word, str(p), *args]))
-        (d / "frames.lst").write_text("\n".join(lines) + "\n")
+        write_frame_list(list(images) * timing.repeat, (commands or []) * timing.repeat or None, d)
         roi = cfg.roi or (0, 0, 65535, 65535)
         max_count = min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1)
         args = [str(d / "frames.lst"), str(d / "out.txt"), cfg.threshold, int(cfg.weight == "offset"),
