@@ -44,6 +44,10 @@ entity bt_tb_core is
     CLK_PERIOD_NS  : positive := 10;  -- pixel clock period
     REPEAT         : positive := 1;   -- stream the list this many times, back to back
     CHECK_INV      : natural := 1;
+    FEAT_COG       : natural := 1;   -- feature groups of the core (1 = built)
+    FEAT_WEIGHTED  : natural := 1;
+    FEAT_OCTAGON   : natural := 1;
+    FEAT_MOMENTS   : natural := 1;
     TIMEOUT        : positive := 4000000
   );
 end entity;
@@ -87,7 +91,9 @@ begin
   dbg_state <= ll_state_t'pos(dbg.state);
 
   u_dut : entity work.bt_core
-    generic map (MAX_W_G => MAX_W, MAX_H_G => MAX_H, LABELS_G => LABELS, JQ_DEPTH_G => JQ_DEPTH)
+    generic map (MAX_W_G => MAX_W, MAX_H_G => MAX_H, LABELS_G => LABELS, JQ_DEPTH_G => JQ_DEPTH,
+                 FEAT_COG_G => FEAT_COG /= 0, FEAT_WEIGHTED_G => FEAT_WEIGHTED /= 0,
+                 FEAT_OCTAGON_G => FEAT_OCTAGON /= 0, FEAT_MOMENTS_G => FEAT_MOMENTS /= 0)
     port map (Clk => clk, Rst => rst, In_FrameValid => fv, In_LineValid => lv, In_DataValid => dv,
               In_Data => data, In_Keep => keep, Cfg_Enable => '1', Cfg_Threshold => to_unsigned(THRESHOLD, 8),
               Cfg_WeightOffs => offs,
@@ -358,6 +364,8 @@ begin
         if flags_any_overflow(o_status.flags) = '0' and o_status.flags.too_large = '0' then
           for i in 0 to 12 loop
             assert u2r(acc(i)) = exp_sums(slot)(i) or (i >= 9 and exp_sums(slot)(0) = 0.0)
+                   or ((i = 1 or i = 2) and FEAT_COG = 0) or ((i >= 3 and i <= 5) and FEAT_MOMENTS = 0)
+                   or ((i >= 6 and i <= 8) and FEAT_WEIGHTED = 0)
               report "bt_tb_core: frame " & integer'image(k) & " feature sum " & integer'image(i)
                      & " over its regions is " & hex(acc(i)) & ", over its foreground " & real'image(exp_sums(slot)(i))
               severity failure;

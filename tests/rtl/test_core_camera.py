@@ -39,3 +39,18 @@ def test_label_map_marks_exactly_the_groups_with_connected_pixels(tmp_path):
         seen[(y, g)] = lab
     assert len(seen) == h * ((w + 2) // 3)
     assert len(run_frame(img, cfg).regions) > 0
+
+
+def test_disabled_feature_groups_read_zero_and_the_rest_stays_exact():
+    from blobtrack.model import RAW_FEATURES
+    img = salt_pepper(12, 40, 30).image
+    cfg = Config(threshold=120, weight="offset")
+    groups = {"cog": ("sum_x", "sum_y"), "weighted": ("sum_w", "sum_wx", "sum_wy"),
+              "octagon": ("min_xpy", "max_xpy", "min_xmy", "max_xmy"), "moments": ("sum_xx", "sum_yy", "sum_xy")}
+    off = {"weighted": False, "octagon": False}
+    res = run_ghdl([img], cfg, features=off)[0]
+    disabled = {f for g in off for f in groups[g]}
+    want = run_frame(img, cfg).regions
+    assert all(r[f] == 0 for r in res.regions for f in disabled)
+    keep = [f for f in RAW_FEATURES if f not in disabled]
+    assert sorted(tuple(r[f] for f in keep) for r in res.regions) == sorted(tuple(r[f] for f in keep) for r in want)

@@ -158,9 +158,10 @@ def write_frame_list(images, commands: list[str] | None, d: Path) -> Path:
 def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
              size: CoreSize | None = None, commands: list[str] | None = None, check: bool = True,
              labelmap: Path | None = None, timeout: float = 3600.0,
-             coverage: dict | None = None) -> list[RtlFrame]:
+             coverage: dict | None = None, features: dict | None = None) -> list[RtlFrame]:
     """Stream images back to back through the simulated core; one result per frame.
 
+    ``features`` switches feature groups of the core off (e.g. ``{"weighted": False}``).
     ``coverage``, when given, receives the number of entries into each equivalence-handling state.
     ``commands`` may replace the plain frame list with camera commands (``frame``, ``trunc R B``,
     ``ragged``, ``empty``), one per image (``empty`` takes no image: pass None there).
@@ -185,6 +186,8 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
             "CLK_PERIOD_NS": timing.clock_ns, "REPEAT": timing.repeat,
             "CHECK_INV": int(check), "TIMEOUT": int(os.environ.get("BLOBTRACK_SIM_TIMEOUT", 4000000)),
         }
+        for group, on in (features or {}).items():  # cog, weighted, octagon, moments
+            gen[f"FEAT_{group.upper()}"] = int(bool(on))
         if labelmap is not None:
             gen["LABELMAP_FILE"] = str(labelmap)
         _run([str(exe), *[f"-g{k}={v}" for k, v in gen.items()], "--ieee-asserts=disable"], d, timeout)
