@@ -225,3 +225,53 @@ async def random_bus_delays_and_simultaneous_access(dut):
     dropped = await tb.rd("fifo_dropped")
     assert sum(got_keys.values()) + dropped == len(want.regions)
     assert not (got_keys - want_keys)
+
+
+@cocotb.test()
+async def misaligned_addresses_answer_slverr(dut):
+    """Driven on the raw channels (cocotbext-axi would align the address itself)."""
+    cocotb.start_soon(Clock(dut.s_axi_aclk, 10, unit="ns").start())
+    clk = dut.s_axi_aclk
+    for s in (dut.cam_fv, dut.cam_lv, dut.cam_dv, dut.s_axi_arvalid, dut.s_axi_awvalid, dut.s_axi_wvalid):
+        s.value = 0
+    dut.s_axi_rready.value = 1
+    dut.s_axi_bready.value = 1
+    dut.s_axi_aresetn.value = 0
+    await ClockCycles(clk, 5)
+    dut.s_axi_aresetn.value = 1
+    await ClockCycles(clk, 2)
+
+    async def raw_read(addr):
+        dut.s_axi_araddr.value = addr
+        dut.s_axi_arvalid.value = 1
+        await RisingEdge(clk)
+        while not int(dut.s_axi_arready.value):
+            await RisingEdge(clk)
+        dut.s_axi_arvalid.value = 0
+        while not int(dut.s_axi_rvalid.value):
+            await RisingEdge(clk)
+        resp, data = int(dut.s_axi_rresp.value), int(dut.s_axi_rdata.value)
+        await RisingEdge(clk)
+        return resp, data
+
+    async def raw_write(addr, data):
+        dut.s_axi_awaddr.value = addr
+        dut.s_axi_wdata.value = data
+        dut.s_axi_wstrb.value = 0xF
+        dut.s_axi_awvalid.value = 1
+        dut.s_axi_wvalid.value = 1
+        await RisingEdge(clk)
+        while not int(dut.s_axi_awready.value):
+            await RisingEdge(clk)
+        dut.s_axi_awvalid.value = 0
+        dut.s_axi_wvalid.value = 0
+        while not int(dut.s_axi_bvalid.value):
+            await RisingEdge(clk)
+        resp = int(dut.s_axi_bresp.value)
+        await RisingEdge(clk)
+        return resp
+
+    for addr in (A["threshold"] + 2, A["id"] + 1):
+        assert (await raw_read(addr))[0] == 2
+        assert await raw_write(addr, 0x55) == 2
+    assert await raw_read(A["threshold"]) == (0, 128)  # the misaligned writes changed nothing
