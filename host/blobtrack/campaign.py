@@ -56,15 +56,18 @@ def noise_binary(rng: np.random.Generator, w: int, h: int) -> np.ndarray:
     return np.where(rng.integers(0, 256, size=(h, w)) >= t, 255, 0).astype(np.uint8)
 
 
+ZED_TIMING = CameraTiming(stall_prob=0.15, seed=5)  # an 85 MHz camera into the 100 MHz core: ~15 % idle clocks
+
+
 def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
-              progress=None) -> ClassResult:
+              progress=None, timing: CameraTiming = ZED_TIMING) -> ClassResult:
     h, w = images[0].shape
     res = ClassResult(name, w, h)
     size = CoreSize(w, h)
     worst = -1
     for i in range(0, len(images), batch):
         chunk = images[i:i + batch]
-        frames = run_verilator(chunk, CFG, CameraTiming(), size=size)
+        frames = run_verilator(chunk, CFG, timing, size=size)
         for img, fr in zip(chunk, frames):
             res.frames += 1
             want = run_frame(img, CFG)
@@ -116,7 +119,7 @@ def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: i
 
 
 def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int, out: Path,
-                 seed: int = 1) -> dict:
+                 seed: int = 1, timing: CameraTiming = ZED_TIMING) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     results = []
@@ -126,11 +129,12 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
     with tqdm(total=total, desc="campaign", unit="frame") as bar:
         for w, h in sizes:
             imgs = [noise_binary(rng, w, h) for _ in range(n)]
-            results.append(run_class("noise", imgs, out, progress=bar))
+            results.append(run_class("noise", imgs, out, progress=bar, timing=timing))
         if objects:
             imgs = [(random_objects(seed * 1000 + i).image >= 1).astype(np.uint8) * 255 for i in range(objects)]
-            results.append(run_class("objects", imgs, out, progress=bar))
-    report = {"frames_per_size": n, "classes": [r.summary() for r in results]}
+            results.append(run_class("objects", imgs, out, progress=bar, timing=timing))
+    report = {"frames_per_size": n, "classes": [r.summary() for r in results],
+              "camera": {"stall_prob": timing.stall_prob, "hblank": timing.hblank, "vblank": timing.vblank}}
     if search:
         report["adversarial_search"] = adversarial_search(out, search, seed)
     report["mismatches"] = sum(r.mismatches for r in results) + report.get("adversarial_search", {}).get(
@@ -144,6 +148,8 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
 
 def markdown(rep: dict) -> str:
     lines = ["# Measurement campaign (Verilator netlist, sizing of thesis eqs. 3.25-3.27)", "",
+             f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
+             f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks.", "",
              f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
              f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**.", "",
              "| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
@@ -196,13 +202,15 @@ def plot(results: list[ClassResult], path: Path) -> None:
 @click.option("--search", type=click.IntRange(0), default=50, show_default=True, help="Adversarial mutations.")
 @click.option("--out", type=click.Path(file_okay=False), default="build/campaign", show_default=True)
 @click.option("--seed", type=int, default=1, show_default=True)
-def campaign_cmd(n, sizes, objects, search, out, seed) -> None:
+@click.option("--stall-prob", type=click.FloatRange(0.0, 0.95), default=0.15, show_default=True,
+              help="Idle clocks of the camera stream (0.15: 85 MHz camera, 100 MHz core; 0: full load).")
+def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob) -> None:
     """Queue sizing, exactness and latency over many frames (JSON, Markdown, PNG)."""
     try:
         size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
     except ValueError:
         raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
-    rep = run_campaign(n, size_list, objects, search, Path(out), seed)
+    rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5))
     click.echo((Path(out) / "campaign.md").read_text())
     if rep["mismatches"] or rep["overflows"]:
         raise click.ClickException(f"{rep['mismatches']} mismatches, {rep['overflows']} overflowed frames")
