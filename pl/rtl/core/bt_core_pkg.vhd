@@ -44,7 +44,6 @@ package bt_core_pkg is
     moments  : boolean;  -- sum_xx, sum_yy, sum_xy
   end record;
   constant FEAT_ALL_C    : feat_enable_t := (true, true, true, true);
-  constant FEAT_THESIS_C : feat_enable_t := (cog => true, weighted => false, octagon => false, moments => true);
 
   type feat_widths_t is record
     count, x, y, sum_x, sum_y, sum_xx, sum_yy, sum_xy, sum_w, sum_wx, sum_wy, xpy, xmy : natural;
@@ -53,7 +52,6 @@ package bt_core_pkg is
   -- number of bits that hold the value n (n >= 0): ceil(log2(n+1))
   function bits_for(n : natural) return natural;
   function bits_for_u(n : unsigned) return natural;
-  function clog2(n : positive) return natural;
   function maximum(a, b : integer) return integer;
 
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
@@ -178,15 +176,6 @@ package body bt_core_pkg is
       end if;
     end loop;
     return 0;
-  end function;
-
-  function clog2(n : positive) return natural is
-    variable b : natural := 0;
-  begin
-    while 2 ** b < n loop
-      b := b + 1;
-    end loop;
-    return b;
   end function;
 
   function maximum(a, b : integer) return integer is
