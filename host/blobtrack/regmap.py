@@ -105,8 +105,10 @@ def outputs(reg_list, vhdl_dir: Path, c_dir: Path) -> dict[Path, str]:
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         c = CHeaderGenerator(reg_list, d).create()
-        # drop the generator's time stamp and commit line: the register hash below it identifies the source
-        text = "\n".join(ln for ln in c.read_text().splitlines() if not ln.startswith("// Generated "))
+        # drop the generator's time stamp, commit and hash lines: they depend on when and where it ran
+        # (the hash covers the source path), so identical sources would not give identical files
+        text = "\n".join(ln for ln in c.read_text().splitlines()
+                         if not ln.startswith(("// Generated ", "// Register hash ")))
         files[c_dir / "bt_regs.h"] = f"// {HEADER}\n" + text + "\n"
     files[vhdl_dir / "bt_regs_pkg.vhd"] = vhdl_package(reg_list)
     files[ROOT / "host/blobtrack/regs.py"] = python_module(reg_list)
