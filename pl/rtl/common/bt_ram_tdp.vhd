@@ -2,7 +2,9 @@
 -- bt_ram_tdp: true dual-port RAM, both ports read and write, one clock.
 -- Both ports live in one clocked process so that GHDL infers one RAM with two
 -- write ports (a shared variable written from two processes crashes GHDL 2.0's
--- synthesis). Reads return the data held before a write in the same clock.
+-- synthesis). A port that writes shows the written word on its own read
+-- output (write first: the form Xilinx and ECP5 block RAMs both map); a port
+-- reading the address the other port writes in that clock gets the old word.
 -- Writing one address from both ports in the same clock is not allowed.
 -- Doc: docs/pl/common.md
 library ieee;
@@ -34,13 +36,17 @@ begin
   p_ram : process (Clk)
   begin
     if rising_edge(Clk) then
-      A_Rd <= mem(A_Addr);
-      B_Rd <= mem(B_Addr);
       if A_We = '1' then
         mem(A_Addr) <= A_Wr;
+        A_Rd <= A_Wr;
+      else
+        A_Rd <= mem(A_Addr);
       end if;
       if B_We = '1' then
         mem(B_Addr) <= B_Wr;
+        B_Rd <= B_Wr;
+      else
+        B_Rd <= mem(B_Addr);
       end if;
     end if;
   end process;
