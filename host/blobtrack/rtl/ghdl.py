@@ -86,33 +86,45 @@ def build_dir() -> Path:
     return Path(os.environ.get("BLOBTRACK_BUILD", ROOT / "build"))
 
 
+def cached_build(kind: str, key: bytes, files: list[Path], product: str, build) -> Path:
+    """Build once per hash of `key` and the files' contents into build/<kind>/<hash>/; return <product>.
+
+    `build(tmp)` fills a fresh temporary folder, which is then renamed into place, so parallel
+    test processes never see a half-built artefact (the loser of a race discards its copy).
+    """
+    h = hashlib.sha256(key)
+    for f in files:
+        h.update(f.read_bytes())
+    final = build_dir() / kind / h.hexdigest()[:16]
+    if (final / product).exists():
+        return final / product
+    build_dir().mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f"{kind}-", dir=build_dir()))
+    try:
+        build(tmp)
+        final.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            tmp.rename(final)
+        except OSError:  # another process won the race
+            pass
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+    return final / product
+
+
 def compile_tb() -> Path:
     """Analyse and elaborate the testbench; the result is cached by a hash of the sources."""
     if shutil.which("ghdl") is None:
         raise SimulationError("ghdl is not installed (run `make setup`)")
     files = [ROOT / f for f in RTL_FILES + SIM_FILES]
-    h = hashlib.sha256()
-    for f in files:
-        h.update(f.read_bytes())
-    work = build_dir() / "ghdl" / h.hexdigest()[:16]
-    exe = work / "bt_tb_core"
-    if exe.exists():
-        return exe
-    build_dir().mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix="ghdl-", dir=build_dir()))
-    try:
+
+    def build(tmp: Path) -> None:
         for f in files:
             _run(["ghdl", "-a", "--std=08", f"--workdir={tmp}", str(f)], tmp)
         _run(["ghdl", "-e", "--std=08", f"--workdir={tmp}", "-o", str(tmp / "bt_tb_core"), "bt_tb_core"], tmp)
-        work.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            tmp.rename(work)
-        except OSError:  # another process won the race
-            shutil.rmtree(tmp, ignore_errors=True)
-    finally:
-        if tmp.exists() and tmp != work:
-            shutil.rmtree(tmp, ignore_errors=True)
-    return exe
+
+    return cached_build("ghdl", b"", files, "bt_tb_core", build)
 
 
 def _run(cmd: list[str], cwd: Path, timeout: float | None = None) -> subprocess.CompletedProcess:

@@ -2,7 +2,6 @@
 """Verilator engine: the GHDL-synthesized netlist of the core, compiled to C++ (cached per size)."""
 from __future__ import annotations
 
-import hashlib
 import shutil
 import tempfile
 from pathlib import Path
@@ -11,7 +10,7 @@ import numpy as np
 
 from ..model import Config
 from .ghdl import (RTL_FILES, ROOT, CameraTiming, CoreSize, RtlFrame, SimulationError, _parse, _run, build_dir,
-                   default_size, write_frame_list)
+                   cached_build, default_size, write_frame_list)
 
 HARNESS = ["pl/verilator/bt_vsim.cpp", "pl/verilator/bt_vsim_main.cpp", "pl/verilator/bt_vsim.h"]
 
@@ -36,34 +35,18 @@ def build(size: CoreSize) -> Path:
     for tool in ("ghdl", "verilator", "g++"):
         if shutil.which(tool) is None:
             raise SimulationError(f"{tool} is not installed (run `make setup`)")
-    h = hashlib.sha256(repr((size.max_width, size.max_height, size.n_labels, size.n_join)).encode())
-    for f in RTL_FILES + HARNESS:
-        h.update((ROOT / f).read_bytes())
-    final = build_dir() / "verilator" / h.hexdigest()[:16]
-    exe = final / "bt_vsim"
-    if exe.exists():
-        return exe
-    build_dir().mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix="vl-", dir=build_dir()))
-    try:
+    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join)).encode()
+
+    def compile_model(tmp: Path) -> None:
         v = netlist(size, tmp)
         inc = ROOT / "pl/verilator"
-        _run(["verilator", "--cc", str(v), "--top-module", "bt_core_top", "--prefix", "Vbt_core", "-O3", "--x-assign", "fast", "--x-initial",
-              "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--build", "-j", "2", "--exe",
-              str(inc / "bt_vsim.cpp"), str(inc / "bt_vsim_main.cpp"), "-CFLAGS", f"-O2 -I{inc}", "-o", "bt_vsim",
-              "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
+        _run(["verilator", "--cc", str(v), "--top-module", "bt_core_top", "--prefix", "Vbt_core", "-O3",
+              "--x-assign", "fast", "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
+              "--build", "-j", "2", "--exe", str(inc / "bt_vsim.cpp"), str(inc / "bt_vsim_main.cpp"),
+              "-CFLAGS", f"-O2 -I{inc}", "-o", "bt_vsim", "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
         shutil.copy(tmp / "obj" / "bt_vsim", tmp / "bt_vsim")
-        final.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            tmp.rename(final)
-        except OSError:
-            pass
-    finally:
-        if tmp.exists() and not exe.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
-        elif tmp.exists() and tmp != final:
-            shutil.rmtree(tmp, ignore_errors=True)
-    return exe
+
+    return cached_build("verilator", key, [ROOT / f for f in RTL_FILES + HARNESS], "bt_vsim", compile_model)
 
 
 def run_verilator(images: list[np.ndarray], cfg: Config, timing: CameraTiming = CameraTiming(),
