@@ -157,6 +157,12 @@ tee -o {d}/sta.txt sta
     return rep
 
 
+# bt_ram_tdp forbids a read of the address the other port writes in the same clock (its simulation
+# model stops there), so its memories carry no read-write check: ECP5's DP16KD, like any block RAM,
+# returns undefined data in that case, and without the attribute synth_ecp5 builds the RAM from FFs.
+NO_RW_CHECK = "setattr -set no_rw_check 1 bt_ram_tdp_*/mem"
+
+
 def ecp5_one(cfg: SynthConfig, out: Path) -> dict:
     """Real place and route as a proxy: yowasp synth_ecp5 + nextpnr-ecp5 --85k --speed 8, out of context."""
     import os
@@ -172,7 +178,7 @@ def ecp5_one(cfg: SynthConfig, out: Path) -> dict:
         if not tool.exists():
             raise SynthError(f"{tool.name} is not installed (make setup)")
     subprocess.run([str(ys), "-q", "-l", str(d / "ecp5_yosys.log"), "-p",
-                    f"read_verilog {d}/bt_core_top.v; synth_ecp5 -top bt_core_top -json {d}/ecp5.json"],
+                    f"read_verilog {d}/bt_core_top.v; {NO_RW_CHECK}; synth_ecp5 -top bt_core_top -json {d}/ecp5.json"],
                    check=True, env=env, capture_output=True)
     subprocess.run([str(npr), "--85k", "--speed", "8", "--json", str(d / "ecp5.json"), "--out-of-context",
                     "--freq", "200", "--timing-allow-fail", "--report", str(d / "ecp5_report.json"), "--log",

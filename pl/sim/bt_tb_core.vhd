@@ -417,6 +417,7 @@ begin
     type touch_t is array (0 to 2 * LABELS + 8) of natural;
     variable touch_list : touch_t;
     variable n_touched : natural range 0 to 2 * LABELS + 8 := 0;
+    variable full_due  : boolean := false;
     variable alloc_frame : lab_arr_t := (others => 0);
     variable fends_s2 : natural := 0;
     type cov_t is array (ll_state_t) of natural;
@@ -526,6 +527,10 @@ begin
           end if;
         end loop;
         n_touched := 0;
+        if full_due then
+          full_check("at the first dispatch after frame done");
+          full_due := false;
+        end if;
       end if;
       if o_done = '1' then
         -- every label of this frame and the frames before it is back in the pool
@@ -534,7 +539,9 @@ begin
             report "bt_tb_core: label " & integer'image(i) & " of frame " & integer'image(alloc_frame(i))
                    & " still in use after frame " & integer'image(done_count) & " is done" severity failure;
         end loop;
-        full_check("at frame done");
+        -- the whole set is checked between two operations: frame done leaves through the merge
+        -- stage, by when the state machine may be inside the next operation
+        full_due := true;
         if frames_started = done_count + 1 then
           assert n_use = 0 and dbg.in_use = 0 report "bt_tb_core: labels in use with no frame in flight" severity failure;
         end if;

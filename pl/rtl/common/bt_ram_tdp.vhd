@@ -3,9 +3,10 @@
 -- Both ports live in one clocked process so that GHDL infers one RAM with two
 -- write ports (a shared variable written from two processes crashes GHDL 2.0's
 -- synthesis). A port that writes shows the written word on its own read
--- output (write first: the form Xilinx and ECP5 block RAMs both map); a port
--- reading the address the other port writes in that clock gets the old word.
--- Writing one address from both ports in the same clock is not allowed.
+-- output (write first: the form Xilinx and ECP5 block RAMs both map).
+-- A port may not read (or write) the address the other port writes in the same
+-- clock: block RAMs return undefined data there, so the synthesized memory is
+-- declared free of that case (no read-write check) and simulation stops on it.
 -- Doc: docs/pl/common.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -50,4 +51,15 @@ begin
       end if;
     end if;
   end process;
+
+  -- pragma translate_off
+  p_collision : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      assert not ((A_We = '1' or B_We = '1') and A_Addr = B_Addr)
+        report "bt_ram_tdp: both ports access address " & integer'image(A_Addr) & " while one writes it"
+        severity failure;
+    end if;
+  end process;
+  -- pragma translate_on
 end architecture;

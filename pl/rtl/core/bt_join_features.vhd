@@ -46,7 +46,7 @@ architecture rtl of bt_join_features is
   signal rd_data, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
   signal we : std_logic;
 begin
-  rd_addr <= to_integer(In_Slot.lab) when In_Slot.lab <= LABELS_G else 0;
+  rd_addr <= lab_addr(In_Slot.lab, LABELS_G);
 
   u_ram : entity work.bt_ram_sdp
     generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
@@ -72,7 +72,7 @@ begin
     else
       we <= '0';
     end if;
-    wr_addr_i <= to_integer(r_slot.lab) when r_slot.lab <= LABELS_G else 0;
+    wr_addr_i <= lab_addr(r_slot.lab, LABELS_G);
     wr_data_i <= feat_pack(res, WIDTHS_G)(FB_C - 1 downto 0);
   end process;
 

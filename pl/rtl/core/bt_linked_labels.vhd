@@ -112,6 +112,8 @@ architecture rtl of bt_linked_labels is
   signal jq_pop_i, fq_pop_i : std_logic;
   signal cmd_i : mcmd_t;
   signal cmd_lab_i : label_t;
+  signal mc_cmd_r  : mcmd_t := MC_NONE_S;
+  signal mc_lab_r  : label_t := (others => '0');
   signal dbg_i : ll_debug_t;
   signal pool_lab_i : label_t;
   signal pool_v_i : std_logic;
@@ -428,8 +430,8 @@ begin
       v.in_use := 0;
     end if;
 
-    a_addr <= to_integer(aa) when aa <= LABELS_G else 0;
-    b_addr <= to_integer(ba) when ba <= LABELS_G else 0;
+    a_addr <= lab_addr(aa, LABELS_G);
+    b_addr <= lab_addr(ba, LABELS_G);
     a_we <= awe; b_we <= bwe;
     a_wr <= pack(aw); b_wr <= pack(bw);
     jq_pop_i <= jpop;
@@ -454,12 +456,17 @@ begin
     rin <= v;
   end process;
 
+  -- the merge commands leave through a register: the disjoint-set RAM's output would otherwise
+  -- reach the feature RAM's address in one clock (the slowest path on ECP5)
   p_reg : process (Clk)
   begin
     if rising_edge(Clk) then
       r <= rin;
+      mc_cmd_r <= cmd_i;
+      mc_lab_r <= cmd_lab_i;
       if Rst = '1' then
         r <= REG_INIT_C;
+        mc_cmd_r <= MC_NONE_S;
       end if;
     end if;
   end process;
@@ -469,7 +476,7 @@ begin
   Pool_Valid <= pool_v_i;
   Pool_Label <= pool_lab_i;
   Pool_InUse <= to_unsigned(r.in_use, 16);
-  Mc_Cmd     <= cmd_i;
-  Mc_Label   <= cmd_lab_i;
+  Mc_Cmd     <= mc_cmd_r;
+  Mc_Label   <= mc_lab_r;
   Dbg        <= dbg_i;
 end architecture;

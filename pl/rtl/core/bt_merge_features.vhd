@@ -52,7 +52,7 @@ begin
   rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
   merged  <= feat_trim(feat_merge(buf_a, rd_feat), WIDTHS_G);
 
-  Ram_Addr <= to_integer(Mc_Label) when Mc_Label <= LABELS_G else 0;
+  Ram_Addr <= lab_addr(Mc_Label, LABELS_G);
   Ram_We   <= '1' when Mc_Cmd = MC_MERGE_S else '0';
   Ram_Wr   <= feat_pack(merged, WIDTHS_G)(feat_bits(WIDTHS_G) - 1 downto 0);
 
