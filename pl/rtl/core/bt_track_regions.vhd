@@ -45,6 +45,7 @@ architecture rtl of bt_track_regions is
   signal chk_v     : std_logic := '0';
   signal chk_lab   : label_t := (others => '0');
   signal chk_y     : unsigned(YW_C - 1 downto 0) := (others => '0');
+  signal chk_ym1   : unsigned(YW_C - 1 downto 0) := (others => '1');
   signal ll_rd     : std_logic_vector(YW_C - 1 downto 0);
   signal ll_we     : std_logic;
   signal ll_waddr, ll_raddr : natural range 0 to LABELS_G;
@@ -55,7 +56,7 @@ architecture rtl of bt_track_regions is
   signal new_now, mark_now : std_logic;
 begin
   ll_we    <= In_Slot.gvalid when In_Slot.lab /= 0 else '0';
-  ll_waddr <= to_integer(In_Slot.lab) when In_Slot.lab <= LABELS_G else 0;
+  ll_waddr <= lab_addr(In_Slot.lab, LABELS_G);
   ll_raddr <= to_integer(unsigned(rr_dout));
 
   u_last_line : entity work.bt_ram_sdp
@@ -68,8 +69,10 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Push => rr_push, In_Data => rr_din, In_Full => rr_full,
               Out_Valid => rr_valid, Out_Data => rr_dout, Out_Pop => rr_pop, Level => Rr_Level);
 
-  -- checked label: finished when two rows have begun since its last row (the marker always is)
-  chk_fin <= '1' when chk_v = '1' and (chk_lab = 0 or (chk_y - unsigned(ll_rd)) >= 2) else '0';
+  -- checked label: finished when two rows have begun since its last row (the marker always is);
+  -- (chk_y - last) mod 2^YW >= 2 written as two equalities, which need no carry chain behind the RAM
+  chk_fin <= '1' when chk_v = '1' and (chk_lab = 0 or (unsigned(ll_rd) /= chk_y and unsigned(ll_rd) /= chk_ym1))
+             else '0';
 
   -- one push per clock into the round robin: a new label, else the marker, else the checked label
   p_push : process (all)
@@ -111,6 +114,7 @@ begin
       chk_v    <= pop_i;
       chk_lab  <= resize(unsigned(rr_dout), 16);
       chk_y    <= y_seq;
+      chk_ym1  <= y_seq - 1;
       if Rst = '1' then
         y_seq    <= (others => '0');
         marker_p <= '0';
