@@ -10,6 +10,9 @@
 
 double sc_time_stamp() { return 0; }
 
+// bt_core_top registers every input once; latencies are counted from the core's own input
+static const int64_t kInputRegs = 1;
+
 struct FrameInfo {
     std::vector<int64_t> row_end;
     int64_t last_beat = -1, start = -1, end = -1;
@@ -62,9 +65,9 @@ static void tick(bt_vsim *s) {
             FrameInfo &fi = s->info[r.frame];
             int64_t y = (int64_t)m->Out_Feat_max_y + 1;
             if (y < (int64_t)fi.row_end.size() && fi.row_end[y] >= 0)
-                r.latency = (int64_t)s->cycle - fi.row_end[y];
+                r.latency = (int64_t)s->cycle - fi.row_end[y] - kInputRegs;
             else
-                r.latency = (int64_t)s->cycle - fi.end;
+                r.latency = (int64_t)s->cycle - fi.end - kInputRegs;
         }
         s->regions.push_back(r);
     }
@@ -79,7 +82,7 @@ static void tick(bt_vsim *s) {
         d.max_rr = m->Out_Status_max_rr;
         d.max_labels = m->Out_Status_max_labels;
         if (d.frame < (int)s->info.size()) {
-            d.done_latency = (int64_t)s->cycle - s->info[d.frame].last_beat;
+            d.done_latency = (int64_t)s->cycle - s->info[d.frame].last_beat - kInputRegs;
             d.frame_clocks = s->info[d.frame].end - s->info[d.frame].start;
         }
         s->dones.push_back(d);

@@ -2,6 +2,7 @@
 """Verilator engine: the GHDL-synthesized netlist of the core, compiled to C++ (cached per size)."""
 from __future__ import annotations
 
+import platform
 import shutil
 import tempfile
 from pathlib import Path
@@ -30,12 +31,23 @@ def netlist(size: CoreSize, out: Path) -> Path:
     return path
 
 
+def _cpu() -> str:
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith(("model name", "flags")):
+                return line.strip()
+    except OSError:
+        pass
+    return platform.machine()
+
+
 def build(size: CoreSize) -> Path:
     """Netlist, verilate and compile; returns the bt_vsim executable (cached by sources and size)."""
     for tool in ("ghdl", "verilator", "g++"):
         if shutil.which(tool) is None:
             raise SimulationError(f"{tool} is not installed (run `make setup`)")
-    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join)).encode()
+    # -march=native: the cached model belongs to this CPU, so the CPU is part of its key
+    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, _cpu())).encode()
 
     def compile_model(tmp: Path) -> None:
         v = netlist(size, tmp)
@@ -43,7 +55,9 @@ def build(size: CoreSize) -> Path:
         _run(["verilator", "--cc", str(v), "--top-module", "bt_core_top", "--prefix", "Vbt_core", "-O3",
               "--x-assign", "fast", "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
               "--build", "-j", "2", "--exe", str(inc / "bt_vsim.cpp"), str(inc / "bt_vsim_main.cpp"),
-              "-CFLAGS", f"-O2 -I{inc}", "-o", "bt_vsim", "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
+              # Verilator's makefile compiles the model with OPT_FAST (-Os by default), after -CFLAGS
+              "-CFLAGS", f"-march=native -I{inc}", "-MAKEFLAGS", "OPT_FAST=-O2 OPT_GLOBAL=-O2",
+              "-o", "bt_vsim", "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
         shutil.copy(tmp / "obj" / "bt_vsim", tmp / "bt_vsim")
 
     return cached_build("verilator", key, [ROOT / f for f in RTL_FILES + HARNESS], "bt_vsim", compile_model)

@@ -1,6 +1,9 @@
 -- SPDX-License-Identifier: MIT
 -- bt_core_top: bt_core without its testbench observation ports, the form that is
 -- synthesized (utilisation reports, Verilator netlist, and the AXI wrapper).
+-- Every input passes one register first (one clock of latency): no path from a
+-- pin reaches the core's logic, and the Verilator model's input-driven
+-- evaluation shrinks to these registers.
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -45,16 +48,52 @@ entity bt_core_top is
 end entity;
 
 architecture rtl of bt_core_top is
+  signal rst_r : std_logic := '1';
+  signal in_framevalid_r : std_logic := '0';
+  signal in_linevalid_r : std_logic := '0';
+  signal in_datavalid_r : std_logic := '0';
+  signal in_data_r : std_logic_vector(23 downto 0) := (others => '0');
+  signal in_keep_r : std_logic_vector(2 downto 0) := "111";
+  signal cfg_enable_r : std_logic := '0';
+  signal cfg_threshold_r : unsigned(7 downto 0) := (others => '0');
+  signal cfg_weightoffs_r : std_logic := '0';
+  signal cfg_mincount_r : unsigned(31 downto 0) := (others => '0');
+  signal cfg_maxcount_r : unsigned(31 downto 0) := (others => '0');
+  signal cfg_roix0_r : unsigned(15 downto 0) := (others => '0');
+  signal cfg_roiy0_r : unsigned(15 downto 0) := (others => '0');
+  signal cfg_roix1_r : unsigned(15 downto 0) := (others => '0');
+  signal cfg_roiy1_r : unsigned(15 downto 0) := (others => '0');
 begin
+  p_in : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      rst_r <= Rst;
+      in_framevalid_r <= In_FrameValid;
+      in_linevalid_r <= In_LineValid;
+      in_datavalid_r <= In_DataValid;
+      in_data_r <= In_Data;
+      in_keep_r <= In_Keep;
+      cfg_enable_r <= Cfg_Enable;
+      cfg_threshold_r <= Cfg_Threshold;
+      cfg_weightoffs_r <= Cfg_WeightOffs;
+      cfg_mincount_r <= Cfg_MinCount;
+      cfg_maxcount_r <= Cfg_MaxCount;
+      cfg_roix0_r <= Cfg_RoiX0;
+      cfg_roiy0_r <= Cfg_RoiY0;
+      cfg_roix1_r <= Cfg_RoiX1;
+      cfg_roiy1_r <= Cfg_RoiY1;
+    end if;
+  end process;
+
   u_core : entity work.bt_core
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
                  FRAMES_G => FRAMES_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
                  FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G)
-    port map (Clk => Clk, Rst => Rst, In_FrameValid => In_FrameValid, In_LineValid => In_LineValid,
-              In_DataValid => In_DataValid, In_Data => In_Data, In_Keep => In_Keep, Cfg_Enable => Cfg_Enable,
-              Cfg_Threshold => Cfg_Threshold, Cfg_WeightOffs => Cfg_WeightOffs, Cfg_MinCount => Cfg_MinCount,
-              Cfg_MaxCount => Cfg_MaxCount, Cfg_RoiX0 => Cfg_RoiX0, Cfg_RoiY0 => Cfg_RoiY0, Cfg_RoiX1 => Cfg_RoiX1,
-              Cfg_RoiY1 => Cfg_RoiY1, Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
+    port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,
+              In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, Cfg_Enable => cfg_enable_r,
+              Cfg_Threshold => cfg_threshold_r, Cfg_WeightOffs => cfg_weightoffs_r, Cfg_MinCount => cfg_mincount_r,
+              Cfg_MaxCount => cfg_maxcount_r, Cfg_RoiX0 => cfg_roix0_r, Cfg_RoiY0 => cfg_roiy0_r, Cfg_RoiX1 => cfg_roix1_r,
+              Cfg_RoiY1 => cfg_roiy1_r, Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
               Out_FrameDone => Out_FrameDone, Out_Status => Out_Status, Dbg_LL => open, Dbg_Slot => open,
               Dbg_QueueFull => open);
 end architecture;
