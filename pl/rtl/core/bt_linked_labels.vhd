@@ -48,18 +48,39 @@ end entity;
 
 architecture rtl of bt_linked_labels is
   constant LW_C : positive := bits_for(LABELS_G);
-  constant DW_C : positive := 3 * LW_C + 1;
+  -- a master's word also counts its subset (saturating; only a hint for which list to walk in a
+  -- union), in as many bits as still fit a 36-bit block-RAM word
+  function size_bits(lw : positive) return positive is
+  begin
+    if 3 * lw + 1 + 5 <= 36 then
+      return 5;
+    end if;
+    return 3;
+  end function;
+  constant SW_C : positive := size_bits(LW_C);
+  constant DW_C : positive := 3 * LW_C + 1 + SW_C;
 
   type word_t is record
     nxt, prv, mst : label_t;
     fin           : std_logic;
+    size          : unsigned(SW_C - 1 downto 0);
   end record;
-  constant WORD_NONE_C : word_t := ((others => '0'), (others => '0'), (others => '0'), '0');
+  constant WORD_NONE_C : word_t := ((others => '0'), (others => '0'), (others => '0'), '0', (others => '0'));
 
   function pack(w : word_t) return std_logic_vector is
   begin
-    return w.fin & std_logic_vector(w.mst(LW_C - 1 downto 0)) & std_logic_vector(w.prv(LW_C - 1 downto 0))
-           & std_logic_vector(w.nxt(LW_C - 1 downto 0));
+    return std_logic_vector(w.size) & w.fin & std_logic_vector(w.mst(LW_C - 1 downto 0))
+           & std_logic_vector(w.prv(LW_C - 1 downto 0)) & std_logic_vector(w.nxt(LW_C - 1 downto 0));
+  end function;
+
+  function sat_add(a, b : unsigned(SW_C - 1 downto 0)) return unsigned is
+    variable t : unsigned(SW_C downto 0);
+  begin
+    t := resize(a, SW_C + 1) + resize(b, SW_C + 1);
+    if t(SW_C) = '1' then
+      return to_unsigned(2 ** SW_C - 1, SW_C);
+    end if;
+    return t(SW_C - 1 downto 0);
   end function;
 
   function unpack(d : std_logic_vector(DW_C - 1 downto 0)) return word_t is
@@ -68,13 +89,19 @@ architecture rtl of bt_linked_labels is
     w.nxt := resize(unsigned(d(LW_C - 1 downto 0)), 16);
     w.prv := resize(unsigned(d(2 * LW_C - 1 downto LW_C)), 16);
     w.mst := resize(unsigned(d(3 * LW_C - 1 downto 2 * LW_C)), 16);
-    w.fin := d(DW_C - 1);
+    w.fin := d(3 * LW_C);
+    w.size := unsigned(d(DW_C - 1 downto 3 * LW_C + 1));
     return w;
+  end function;
+
+  function mk(nxt, prv, mst : label_t; fin : std_logic; size : unsigned(SW_C - 1 downto 0)) return word_t is
+  begin
+    return (nxt => nxt, prv => prv, mst => mst, fin => fin, size => size);
   end function;
 
   function mk(nxt, prv, mst : label_t; fin : std_logic) return word_t is
   begin
-    return (nxt => nxt, prv => prv, mst => mst, fin => fin);
+    return mk(nxt, prv, mst, fin, (SW_C - 1 downto 0 => '0'));
   end function;
 
   type reg_t is record
@@ -222,7 +249,7 @@ begin
       -- ---------------------------------------------------------- union of subsets
     elsif r.state = CHECK_JOIN_S then
         if r.jb = 0 then
-          wr_a(r.ja, mk((others => '0'), (others => '0'), r.ja, '0'));  -- a new subset of one label
+          wr_a(r.ja, mk((others => '0'), (others => '0'), r.ja, '0', to_unsigned(1, SW_C)));  -- a new subset of one label
           dispatch;
         else
           rd_a(r.ja);
@@ -235,7 +262,7 @@ begin
           dispatch;  -- already in one subset
         elsif e1.mst = r.ja and e1.nxt = 0 and e2.mst = r.jb and e2.nxt = 0 then
           -- two subsets of one element each (figure 3.9)
-          wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin));
+          wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
           wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
           dispatch;
         else
@@ -247,8 +274,9 @@ begin
         end if;
 
     elsif r.state = CHECK_MASTER_FLAGS_S then
-        -- e1, e2: the masters; a finished master is kept (A), the other joins it (B)
-        if e2.fin = '1' and e1.fin = '0' then
+        -- e1, e2: the masters; a finished master is kept (A), the other joins it (B); between two
+        -- masters alike the larger subset is kept, so that the shorter list is walked
+        if (e2.fin = '1' and e1.fin = '0') or (e1.fin = e2.fin and e1.size < e2.size) then
           v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
         else
           v.ea := e1; v.eb := e2;
@@ -257,7 +285,7 @@ begin
           command(MC_STORE_A_S, v.mb);   -- B's features into buffer A
           v.state := JOIN_FIN_MASTERS_S;
         else
-          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin));
+          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
           v.buf_child := v.ea.nxt;
           v.state := CORRECT_MASTERS_S;
         end if;
@@ -283,7 +311,7 @@ begin
 
     elsif r.state = JOIN_FIN_MASTERS_S then
         -- both masters finished (figure 3.11): B leaves, its children follow A
-        wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1'));
+        wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1', sat_add(r.ea.size, r.eb.size)));
         rd_b(r.eb.nxt);
         v.c := r.eb.nxt;
         v.buf_child := r.ea.nxt;
@@ -316,7 +344,7 @@ begin
         end if;
 
     elsif r.state = CORRECT_LAST_CHILD_S then
-        wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin));
+        wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin, e2.size));
         dispatch;
 
       -- ---------------------------------------------------------- finished labels
@@ -337,7 +365,7 @@ begin
           free_label(r.f);
           dispatch;
         elsif e1.mst = r.f then
-          wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1'));  -- the master finishes first
+          wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1', e1.size));  -- the master finishes first
           dispatch;
         else
           v.m := e1.mst;
@@ -372,9 +400,9 @@ begin
           v.rel2 := r.m;
           dispatch;
         else
-          wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin));
+          wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size));
           if r.ef.nxt /= 0 then
-            wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin));
+            wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
           end if;
           if r.fm = '1' then
             command(MC_MERGE_S, r.m);    -- shrink (figure 3.6)
@@ -386,7 +414,7 @@ begin
         end if;
 
     elsif r.state = CLEAR_ELEMENT_S then
-        wr_a(r.f, mk(r.m, (others => '0'), r.f, '1'));
+        wr_a(r.f, mk(r.m, (others => '0'), r.f, '1', r.em.size));
         rd_b(r.m);
         v.state := REPLACE_MASTER_S;
 
