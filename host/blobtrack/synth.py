@@ -47,9 +47,9 @@ class SynthConfig:
         return g
 
 
-CONFIGS = [SynthConfig(f"{s}x{s}-{f}", s, s, f) for s in (512, 1024, 2048, 4096) for f in ("thesis",)] + \
-          [SynthConfig("1024x1024-all", 1024, 1024, "all"),
-           SynthConfig("zedboard-top-1023x1024", 1023, 1024, "all", top="bt_zed_top")]
+CONFIGS = [SynthConfig(f"{s}x{s}-{f}", s, s, f) for f in ("thesis", "all") for s in (512, 1024, 2048, 4096)] + \
+          [SynthConfig("zedboard-top-1023x1024", 1023, 1024, "all", top="bt_zed_top")]
+ECP5_SEEDS = (1, 2, 3)  # nextpnr placer seeds: the proxy reports their spread, not one lucky run
 SMOKE = [SynthConfig("8x5-all", 8, 5, "all"), SynthConfig("zedboard-top-30x20", 30, 20, "all", top="bt_zed_top")]
 TOP_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/axi/bt_axi_blob.vhd", "pl/rtl/video/bt_cdc_fifo.vhd",
              "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd", "pl/rtl/top/bt_zed_top.vhd"]
@@ -209,13 +209,21 @@ def ecp5_one(cfg: SynthConfig, out: Path) -> dict:
     subprocess.run([str(ys), "-q", "-l", "ecp5_yosys.log", "-p",
                     f"read_verilog bt_core_top.v; {NO_RW_CHECK}; synth_ecp5 -top bt_core_top -json ecp5.json"],
                    check=True, env=env, capture_output=True, cwd=d)
-    subprocess.run([str(npr), "--85k", "--speed", "8", "--json", "ecp5.json", "--out-of-context",
-                    "--freq", "200", "--timing-allow-fail", "--report", "ecp5_report.json", "--log",
-                    "nextpnr.log"], check=True, env=env, capture_output=True, cwd=d)
-    rep = json.loads((d / "ecp5_report.json").read_text())
-    fmax = min(v["achieved"] for v in rep["fmax"].values())
-    util = {k: v["used"] for k, v in rep["utilization"].items() if v["used"]}
-    return {"ecp5_fmax_mhz": round(fmax, 1), "ecp5_mpixel_per_s": round(3 * fmax, 1), "ecp5_utilisation": util}
+
+    def pnr(seed: int) -> dict:
+        subprocess.run([str(npr), "--85k", "--speed", "8", "--json", "ecp5.json", "--out-of-context",
+                        "--freq", "200", "--timing-allow-fail", "--seed", str(seed), "--report",
+                        f"ecp5_report_seed{seed}.json", "--log", f"nextpnr_seed{seed}.log"],
+                       check=True, env=env, capture_output=True, cwd=d)
+        return json.loads((d / f"ecp5_report_seed{seed}.json").read_text())
+
+    with ThreadPoolExecutor(max_workers=2) as ex:
+        reps = list(ex.map(pnr, ECP5_SEEDS))
+    fmaxes = sorted(round(min(v["achieved"] for v in rep["fmax"].values()), 1) for rep in reps)
+    fmax = fmaxes[len(fmaxes) // 2]
+    util = {k: v["used"] for k, v in reps[0]["utilization"].items() if v["used"]}
+    return {"ecp5_fmax_mhz": fmax, "ecp5_fmax_seeds_mhz": fmaxes, "ecp5_mpixel_per_s": round(3 * fmax, 1),
+            "ecp5_utilisation": util}
 
 
 def markdown(reports: list[dict]) -> str:
@@ -234,12 +242,17 @@ def markdown(reports: list[dict]) -> str:
     for r in reports:
         if "ecp5_fmax_mhz" in r:
             u = r["ecp5_utilisation"]
+            seeds = ", ".join(map(str, ECP5_SEEDS))
+            spread = ", ".join(map(str, r["ecp5_fmax_seeds_mhz"]))
             lines += ["", f"ECP5 proxy for {r['config']} (yowasp nextpnr-ecp5 --85k --speed 8, placed and routed, out "
-                      f"of context): **{r['ecp5_fmax_mhz']} MHz**, so {r['ecp5_mpixel_per_s']} Mpixel/s at 3 pixels "
-                      f"per clock, {r['ecp5_mpixel_per_s'] / LINKRUNCCA['ecp5_MHz']:.2f}x LinkRunCCA's about "
+                      f"of context; placer seeds {seeds}: {spread} MHz): median **{r['ecp5_fmax_mhz']} MHz**, so "
+                      f"{r['ecp5_mpixel_per_s']} Mpixel/s at 3 pixels per clock, "
+                      f"{r['ecp5_mpixel_per_s'] / LINKRUNCCA['ecp5_MHz']:.2f}x LinkRunCCA's about "
                       f"{LINKRUNCCA['ecp5_MHz']} Mpixel/s on the same flow (goal: 3x); "
                       f"{u.get('TRELLIS_COMB', 0)} LUT4/carry cells, {u.get('TRELLIS_FF', 0)} FFs, "
                       f"{u.get('DP16KD', 0)} DP16KD, {u.get('MULT18X18D', 0)} MULT18X18D."]
+        elif "ecp5_error" in r:
+            lines += ["", f"ECP5 proxy for {r['config']} failed: {r['ecp5_error']}"]
     lines += ["", "Beside it, the thesis (XC7Z020, 1024x1024, count/bbox/cog/PCA, Xilinx ISE, placed and routed): "
               f"{THESIS_1024['slices']} slices, {THESIS_1024['RAMB36']} block RAMs, {THESIS_1024['DSP48E1']} DSP "
               f"slices, {THESIS_1024['MHz']} MHz. LinkRunCCA (1 px/clock, 1024x1024, as measured on this flow by "

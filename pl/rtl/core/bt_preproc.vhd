@@ -211,7 +211,8 @@ begin
         f(i) := '0';
         if r.keep(i) = '1' then
           nkeep := nkeep + 1;
-          if 3 * v.g_cnt + i >= MAX_W_G then
+          -- 3 * g + i >= MAX_W_G, as a compare with a constant (the product became a multiplier)
+          if v.g_cnt >= (MAX_W_G - i + 2) / 3 then
             v.flags.too_large := '1';
           elsif px >= v.thr then
             f(i) := '1';
