@@ -42,16 +42,28 @@ architecture rtl of bt_join_features is
   signal last_v    : std_logic := '0';
   signal last_lab  : label_t := (others => '0');
   signal last_data : std_logic_vector(FB_C - 1 downto 0) := (others => '0');
-  signal rd_addr, wr_addr_i : natural range 0 to LABELS_G;
+  -- the copy has a power-of-two depth: labels 1..LABELS_G in 2^CB_C entries, label 2^CB_C sharing
+  -- entry 0 with label 0, which is never stored (512 entries, not 513, at 1024²: the copy fits
+  -- 72-bit-wide block RAMs, 4 RAMB36 instead of 7 for the thesis' feature set)
+  constant CB_C : natural := bits_for(LABELS_G - 1);
+  function copy_addr(l : label_t) return natural is
+  begin
+    if CB_C = 0 then
+      return 0;
+    end if;
+    return to_integer(l(CB_C - 1 downto 0));
+  end function;
+  signal wr_addr_i : natural range 0 to LABELS_G;
+  signal c_raddr, c_waddr : natural range 0 to 2 ** CB_C - 1;
   signal rd_data, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
   signal we : std_logic;
 begin
-  rd_addr <= lab_addr(In_Slot.lab, LABELS_G);
+  c_raddr <= copy_addr(In_Slot.lab);
 
   u_ram : entity work.bt_ram_sdp
-    generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
-    port map (Clk => Clk, Wr_En => we, Wr_Addr => wr_addr_i, Wr_Data => wr_data_i,
-              Rd_Addr => rd_addr, Rd_Data => rd_data);
+    generic map (WIDTH_G => FB_C, DEPTH_G => 2 ** CB_C)
+    port map (Clk => Clk, Wr_En => we, Wr_Addr => c_waddr, Wr_Data => wr_data_i,
+              Rd_Addr => c_raddr, Rd_Data => rd_data);
 
   p_comb : process (all)
     variable base : std_logic_vector(FB_C - 1 downto 0);
@@ -73,6 +85,7 @@ begin
       we <= '0';
     end if;
     wr_addr_i <= lab_addr(r_slot.lab, LABELS_G);
+    c_waddr   <= copy_addr(r_slot.lab);
     wr_data_i <= feat_pack(res, WIDTHS_G)(FB_C - 1 downto 0);
   end process;
 
