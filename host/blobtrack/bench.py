@@ -8,20 +8,13 @@ import time
 
 import click
 
+from .hostinfo import cpu_model
 from .images import random_objects, salt_pepper
 from .model import Config, run_frame
 
 
 def machine() -> str:
-    cpu = platform.processor() or "?"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{platform.node()}: {cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
+    return f"{platform.node()}: {cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}"
 
 
 def run_bench(frames: int = 3, ghdl: bool = True) -> None:

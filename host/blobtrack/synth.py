@@ -194,7 +194,7 @@ tee -o abc9_sta.txt sta
     subprocess.run([str(ys), "-q", "-l", "abc9_yosys.log", "-s", "abc9.ys"], check=True, env=env,
                    capture_output=True, cwd=d)
     stat = (d / "abc9_stat.txt").read_text()
-    cells = {k: v for v, k in ((int(a), b) for a, b in re.findall(r"^\s+(\d+)\s+(\w+)$", stat, re.M))}
+    cells = {name: int(n) for n, name in re.findall(r"^\s+(\d+)\s+(\w+)$", stat, re.MULTILINE)}  # Yosys 0.70: count, name
     m = re.search(r"Latest arrival time in '\S+' is (\d+)", (d / "abc9_sta.txt").read_text())
     depth = logic_depth(json.loads((d / "abc9_netlist.json").read_text()), cfg.top)
     return {"abc9_LUT": sum(cells.get(f"LUT{i}", 0) for i in range(1, 7)),

@@ -2,16 +2,28 @@
 """Verilator engine: the GHDL-synthesized netlist of the core, compiled to C++ (cached per size)."""
 from __future__ import annotations
 
-import platform
 import shutil
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from ..hostinfo import cpu_model
 from ..model import Config
-from .ghdl import (RTL_FILES, ROOT, CameraTiming, CoreSize, RtlFrame, SimulationError, _parse, _run, build_dir,
-                   cached_build, default_size, write_frame_list)
+from .ghdl import (
+    ROOT,
+    RTL_FILES,
+    CameraTiming,
+    CoreSize,
+    RtlFrame,
+    SimulationError,
+    _parse,
+    _run,
+    build_dir,
+    cached_build,
+    default_size,
+    write_frame_list,
+)
 
 HARNESS = ["pl/verilator/bt_vsim.cpp", "pl/verilator/bt_vsim_main.cpp", "pl/verilator/bt_vsim.h"]
 
@@ -31,23 +43,13 @@ def netlist(size: CoreSize, out: Path) -> Path:
     return path
 
 
-def _cpu() -> str:
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith(("model name", "flags")):
-                return line.strip()
-    except OSError:
-        pass
-    return platform.machine()
-
-
 def build(size: CoreSize) -> Path:
     """Netlist, verilate and compile; returns the bt_vsim executable (cached by sources and size)."""
     for tool in ("ghdl", "verilator", "g++"):
         if shutil.which(tool) is None:
             raise SimulationError(f"{tool} is not installed (run `make setup`)")
     # -march=native: the cached model belongs to this CPU, so the CPU is part of its key
-    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, _cpu())).encode()
+    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, cpu_model())).encode()
 
     def compile_model(tmp: Path) -> None:
         v = netlist(size, tmp)

@@ -53,10 +53,10 @@ package bt_core_pkg is
   function bits_for(n : natural) return natural;
   function bits_for_u(n : unsigned) return natural;
   function maximum(a, b : integer) return integer;
-  -- the RAM address of label l, of labels 0..labels: the low bits only, no range guard
-  -- (a comparator there sat on the slowest paths); a label above labels breaks an invariant,
+  -- the RAM address of label l, of labels 0..labels: the low bits_for(labels) bits only, no range
+  -- guard (a comparator there sat on the slowest paths); a label above labels breaks an invariant,
   -- and simulation stops on the address port's range
-  function lab_addr(l : unsigned; labels : positive) return natural;
+  function lab_addr(l : unsigned; labels : natural) return natural;
 
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
   function feat_bits(wd : feat_widths_t) return natural;
@@ -171,9 +171,12 @@ package body bt_core_pkg is
     return b;
   end function;
 
-  function lab_addr(l : unsigned; labels : positive) return natural is
+  function lab_addr(l : unsigned; labels : natural) return natural is
     alias ll : unsigned(l'length - 1 downto 0) is l;
   begin
+    if bits_for(labels) = 0 then
+      return 0;
+    end if;
     return to_integer(ll(bits_for(labels) - 1 downto 0));
   end function;
 

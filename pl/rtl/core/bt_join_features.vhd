@@ -46,19 +46,12 @@ architecture rtl of bt_join_features is
   -- entry 0 with label 0, which is never stored (512 entries, not 513, at 1024²: the copy fits
   -- 72-bit-wide block RAMs, 4 RAMB36 instead of 7 for the thesis' feature set)
   constant CB_C : natural := bits_for(LABELS_G - 1);
-  function copy_addr(l : label_t) return natural is
-  begin
-    if CB_C = 0 then
-      return 0;
-    end if;
-    return to_integer(l(CB_C - 1 downto 0));
-  end function;
   signal wr_addr_i : natural range 0 to LABELS_G;
   signal c_raddr, c_waddr : natural range 0 to 2 ** CB_C - 1;
   signal rd_data, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
   signal we : std_logic;
 begin
-  c_raddr <= copy_addr(In_Slot.lab);
+  c_raddr <= lab_addr(In_Slot.lab, 2 ** CB_C - 1);
 
   u_ram : entity work.bt_ram_sdp
     generic map (WIDTH_G => FB_C, DEPTH_G => 2 ** CB_C)
@@ -85,7 +78,7 @@ begin
       we <= '0';
     end if;
     wr_addr_i <= lab_addr(r_slot.lab, LABELS_G);
-    c_waddr   <= copy_addr(r_slot.lab);
+    c_waddr   <= lab_addr(r_slot.lab, 2 ** CB_C - 1);
     wr_data_i <= feat_pack(res, WIDTHS_G)(FB_C - 1 downto 0);
   end process;
 
