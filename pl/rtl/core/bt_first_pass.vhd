@@ -11,6 +11,9 @@
 -- the join queue with the assigned label. A new label is pushed as (label, 0).
 -- Without a free label or room in the join queue, pixels get no label and the
 -- frame's overflow flag is raised: never a silently wrong region.
+-- The line-cache word and the group pass through one register stage before the
+-- label logic (the block RAM's output would otherwise start the slowest path);
+-- a read then sees the writes of the two clocks after it through two bypasses.
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -63,9 +66,16 @@ architecture rtl of bt_first_pass is
     jq_a, jq_b    : label_t;
     byp           : std_logic;    -- the line-cache read collided with a write
     byp_e         : entry_t;
+    rd_en         : std_logic;    -- the read of the last clock, for the second bypass
+    rd_addr       : natural range 0 to GMAX_C - 1;
+    -- input stage: the group, the line-cache word and the preload flag, one clock behind the RAM
+    q_slot        : slot_t;
+    q_nxt         : entry_t;
+    q_preload     : std_logic;
   end record;
   constant REG_INIT_C : reg_t := (ENTRY_NONE_C, ENTRY_NONE_C, ENTRY_NONE_C, FLAGS_NONE_C, SLOT_NONE_C, '0',
-                                  (others => '0'), (others => '0'), '0', ENTRY_NONE_C);
+                                  (others => '0'), (others => '0'), '0', ENTRY_NONE_C, '0', 0,
+                                  SLOT_NONE_C, ENTRY_NONE_C, '0');
   signal r, rin : reg_t := REG_INIT_C;
 
   signal lc_we    : std_logic;
@@ -105,7 +115,7 @@ begin
     variable pop       : std_logic;
   begin
     v := r;
-    s := In_Slot;
+    s := r.q_slot;
     pop := '0';
     v.jq_push := '0';
     v.jq_a := (others => '0');
@@ -113,15 +123,8 @@ begin
     lc_e := ENTRY_NONE_C;
 
     -- the line-cache word of group g+1 of the row above (or of group 0 on a preload)
-    if r.byp = '1' then
-      nxt := r.byp_e;
-    else
-      nxt := to_entry(lc_rdata);
-    end if;
-    if Lc_NextValid = '0' then
-      nxt := ENTRY_NONE_C;
-    end if;
-    if Lc_Preload = '1' then
+    nxt := r.q_nxt;
+    if r.q_preload = '1' then
       v.w_prev := ENTRY_NONE_C;
       v.w_cur  := nxt;
       v.pl     := ENTRY_NONE_C;
@@ -238,6 +241,22 @@ begin
       lc_waddr <= 0;
     end if;
     lc_wdata <= std_logic_vector(lc_e.lab(LW_C - 1 downto 0)) & lc_e.mask;
+    -- input stage: the word read in the last clock, with the writes of that clock (byp) and of
+    -- this one (the group just labelled) in front of the RAM's old data
+    if r.rd_en = '1' and s.gvalid = '1' and r.rd_addr = to_integer(s.g(GB_C - 1 downto 0)) then
+      v.q_nxt := lc_e;
+    elsif r.byp = '1' then
+      v.q_nxt := r.byp_e;
+    else
+      v.q_nxt := to_entry(lc_rdata);
+    end if;
+    if Lc_NextValid = '0' then
+      v.q_nxt := ENTRY_NONE_C;
+    end if;
+    v.q_slot    := In_Slot;
+    v.q_preload := Lc_Preload;
+    v.rd_en     := Lc_RdEn;
+    v.rd_addr   := Lc_RdAddr;
     v.byp := '0';
     if Lc_RdEn = '1' and s.gvalid = '1' and Lc_RdAddr = to_integer(s.g(GB_C - 1 downto 0)) then
       v.byp   := '1';

@@ -6,6 +6,10 @@
 -- its last row, it cannot reach the neighbourhood any more and goes to the
 -- finished queue, otherwise back into the round robin. New labels enter the
 -- round robin in the clock their first record is written.
+-- The check is two clocks long (the last-line RAM's output goes into a register
+-- first), and the groups are taken one clock behind bt_join_features, so that a
+-- label is only popped when the port for its push-back two clocks later is
+-- known to be free.
 -- Rows are counted by a running sequence number (modulo 2^YW) that also
 -- advances by one at each frame end, so every label of a frame finishes once
 -- the frame is over while the next frame already runs. At the end of a tracked
@@ -27,7 +31,7 @@ entity bt_track_regions is
   port (
     Clk         : in  std_logic;
     Rst         : in  std_logic;
-    In_Slot     : in  slot_t;  -- the slot whose record is written in this clock
+    In_Slot     : in  slot_t;  -- the slot whose features are written in this clock
     In_NextSlot : in  slot_t;  -- the slot that follows in the next clock
     Fin_Push    : out std_logic;
     Fin_Label   : out label_t;
@@ -41,12 +45,13 @@ architecture rtl of bt_track_regions is
 
   signal y_seq     : unsigned(YW_C - 1 downto 0) := (others => '0');
   signal marker_p  : std_logic := '0';
-  -- checker pipeline
-  signal chk_v     : std_logic := '0';
-  signal chk_lab   : label_t := (others => '0');
-  signal chk_y     : unsigned(YW_C - 1 downto 0) := (others => '0');
-  signal chk_ym1   : unsigned(YW_C - 1 downto 0) := (others => '1');
-  signal ll_rd     : std_logic_vector(YW_C - 1 downto 0);
+  signal cur       : slot_t := SLOT_NONE_C;  -- the slot whose last-line record is written now
+  -- checker pipeline: read (chk), compare (chk2)
+  signal chk_v, chk2_v     : std_logic := '0';
+  signal chk_lab, chk2_lab : label_t := (others => '0');
+  signal chk_y, chk2_y     : unsigned(YW_C - 1 downto 0) := (others => '0');
+  signal chk_ym1, chk2_ym1 : unsigned(YW_C - 1 downto 0) := (others => '1');
+  signal ll_rd, ll_q       : std_logic_vector(YW_C - 1 downto 0);
   signal ll_we     : std_logic;
   signal ll_waddr, ll_raddr : natural range 0 to LABELS_G;
   signal rr_push, rr_pop, rr_valid, rr_full : std_logic;
@@ -55,8 +60,8 @@ architecture rtl of bt_track_regions is
   signal pop_i     : std_logic;
   signal new_now, mark_now : std_logic;
 begin
-  ll_we    <= In_Slot.gvalid when In_Slot.lab /= 0 else '0';
-  ll_waddr <= lab_addr(In_Slot.lab, LABELS_G);
+  ll_we    <= cur.gvalid when cur.lab /= 0 else '0';
+  ll_waddr <= lab_addr(cur.lab, LABELS_G);
   ll_raddr <= to_integer(unsigned(rr_dout));
 
   u_last_line : entity work.bt_ram_sdp
@@ -71,7 +76,7 @@ begin
 
   -- checked label: finished when two rows have begun since its last row (the marker always is);
   -- (chk_y - last) mod 2^YW >= 2 written as two equalities, which need no carry chain behind the RAM
-  chk_fin <= '1' when chk_v = '1' and (chk_lab = 0 or (unsigned(ll_rd) /= chk_y and unsigned(ll_rd) /= chk_ym1))
+  chk_fin <= '1' when chk2_v = '1' and (chk2_lab = 0 or (unsigned(ll_q) /= chk2_y and unsigned(ll_q) /= chk2_ym1))
              else '0';
 
   -- one push per clock into the round robin: a new label, else the marker, else the checked label
@@ -79,23 +84,25 @@ begin
   begin
     rr_push <= '0';
     rr_din  <= (others => '0');
-    if In_Slot.gvalid = '1' and In_Slot.is_new = '1' then
+    if cur.gvalid = '1' and cur.is_new = '1' then
       rr_push <= '1';
-      rr_din  <= std_logic_vector(In_Slot.lab(LW_C - 1 downto 0));
+      rr_din  <= std_logic_vector(cur.lab(LW_C - 1 downto 0));
     elsif marker_p = '1' then
       rr_push <= '1';
-    elsif chk_v = '1' and chk_fin = '0' then
+    elsif chk2_v = '1' and chk_fin = '0' then
       rr_push <= '1';
-      rr_din  <= std_logic_vector(chk_lab(LW_C - 1 downto 0));
+      rr_din  <= std_logic_vector(chk2_lab(LW_C - 1 downto 0));
     end if;
   end process;
 
-  -- take a label only when its possible push-back in the next clock has the port
-  new_now  <= In_Slot.gvalid and In_Slot.is_new;
+  -- take a label only when its possible push-back two clocks later has the port: no new label
+  -- then (In_NextSlot is that clock's slot) and no marker pending or on its way
+  new_now  <= cur.gvalid and cur.is_new;
   mark_now <= marker_p and not new_now;  -- the marker is pushed in this clock
   pop_i  <= '1' when rr_valid = '1' and not (In_NextSlot.gvalid = '1' and In_NextSlot.is_new = '1')
                      and not (In_Slot.fend = '1' and In_Slot.tracked = '1')
-                     and not (marker_p = '1' and mark_now = '0') else '0';
+                     and not (cur.fend = '1' and cur.tracked = '1')
+                     and marker_p = '0' else '0';
   rr_pop <= pop_i;
 
   p_reg : process (Clk)
@@ -103,26 +110,34 @@ begin
   begin
     if rising_edge(Clk) then
       y := y_seq;
-      if In_Slot.lend = '1' then
+      if cur.lend = '1' then
         y := y + 1;
       end if;
-      if In_Slot.fend = '1' then
+      if cur.fend = '1' then
         y := y + 1;
       end if;
+      cur      <= In_Slot;
       y_seq    <= y;
-      marker_p <= (marker_p and not mark_now) or (In_Slot.fend and In_Slot.tracked);
+      marker_p <= (marker_p and not mark_now) or (cur.fend and cur.tracked);
       chk_v    <= pop_i;
       chk_lab  <= resize(unsigned(rr_dout), 16);
       chk_y    <= y_seq;
       chk_ym1  <= y_seq - 1;
+      chk2_v   <= chk_v;
+      chk2_lab <= chk_lab;
+      chk2_y   <= chk_y;
+      chk2_ym1 <= chk_ym1;
+      ll_q     <= ll_rd;
       if Rst = '1' then
+        cur      <= SLOT_NONE_C;
         y_seq    <= (others => '0');
         marker_p <= '0';
         chk_v    <= '0';
+        chk2_v   <= '0';
       end if;
     end if;
   end process;
 
   Fin_Push  <= chk_fin;
-  Fin_Label <= chk_lab;
+  Fin_Label <= chk2_lab;
 end architecture;
