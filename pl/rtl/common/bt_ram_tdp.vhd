@@ -57,7 +57,7 @@ begin
   begin
     if rising_edge(Clk) then
       assert not ((A_We = '1' or B_We = '1') and A_Addr = B_Addr)
-        report "bt_ram_tdp: both ports access address " & integer'image(A_Addr) & " while one writes it"
+        report "bt_ram_tdp: both ports access address " & integer'image(A_Addr) & " while one writes it (" & mem'path_name & ")"
         severity failure;
     end if;
   end process;

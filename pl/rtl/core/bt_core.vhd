@@ -67,7 +67,7 @@ architecture rtl of bt_core is
   constant LW_C  : positive := bits_for(LABELS_G);
   constant GMAX_C : positive := (MAX_W_G + 2) / 3;
 
-  signal slot1, slot2, slot5, slot7 : slot_t;
+  signal slot1, slot2, slot5, slot6, slot7 : slot_t;
   signal feat5 : feat_t;
   signal frame_start, track : std_logic;
   signal lc_rden, lc_preload, lc_nextvalid : std_logic;
@@ -128,7 +128,7 @@ begin
   u_join_feat : entity work.bt_join_features
     generic map (LABELS_G => LABELS_G, WIDTHS_G => WD_C)
     port map (Clk => Clk, Rst => Rst, In_Slot => slot5, In_Feat => feat5, Wr_En => fa_we, Wr_Addr => fa_addr,
-              Wr_Data => fa_wr, Out_Slot => slot7);
+              Wr_Data => fa_wr, Out_Slot => slot7, Out_NextSlot => slot6);
 
   u_feature_ram : entity work.bt_ram_tdp
     generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
@@ -137,7 +137,7 @@ begin
 
   u_track : entity work.bt_track_regions
     generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, FRAMES_G => FRAMES_G)
-    port map (Clk => Clk, Rst => Rst, In_Slot => slot7, In_NextSlot => slot5, Fin_Push => fq_push,
+    port map (Clk => Clk, Rst => Rst, In_Slot => slot7, In_NextSlot => slot6, Fin_Push => fq_push,
               Fin_Label => fq_label_in, Rr_Level => rr_level);
 
   u_finished_queue : entity work.bt_fifo

@@ -2,9 +2,10 @@
 -- bt_join_features: adds the features of each group to its label's record
 -- (thesis 3.4, join-features). A new label overwrites whatever its record held
 -- (labels are reused); otherwise the record is read, combined and written back,
--- pipelined over two clocks. When the same label is written in the clock of its
--- next read, the read returns the old record: the written record is taken from
--- a bypass register instead.
+-- pipelined over three clocks (read, RAM output into a register, combine and
+-- write). A read does not see the writes of its own clock and the next one: the
+-- record combined in those clocks for the same label comes from one of two
+-- bypass registers instead.
 -- It owns a simple dual-port copy of the feature RAM (one read, one write per
 -- clock) and mirrors every write to the core's true dual-port feature RAM,
 -- whose other port belongs to bt_merge_features. The merge side only ever
@@ -30,18 +31,20 @@ entity bt_join_features is
     Wr_En    : out std_logic;
     Wr_Addr  : out natural range 0 to LABELS_G;
     Wr_Data  : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
-    -- the slot, in the clock its record is written
-    Out_Slot : out slot_t
+    -- the slot, in the clock its record is written, and the slot of the clock after
+    Out_Slot     : out slot_t;
+    Out_NextSlot : out slot_t
   );
 end entity;
 
 architecture rtl of bt_join_features is
   constant FB_C : positive := feat_bits(WIDTHS_G);
-  signal r_slot    : slot_t := SLOT_NONE_C;
-  signal r_feat    : feat_t := FEAT_ZERO_C;
-  signal last_v    : std_logic := '0';
-  signal last_lab  : label_t := (others => '0');
-  signal last_data : std_logic_vector(FB_C - 1 downto 0) := (others => '0');
+  signal q_slot, r_slot : slot_t := SLOT_NONE_C;  -- RAM output stage, combine-and-write stage
+  signal q_feat, r_feat : feat_t := FEAT_ZERO_C;
+  -- the writes of the last two clocks (1: newest)
+  signal w1_v, w2_v     : std_logic := '0';
+  signal w1_lab, w2_lab : label_t := (others => '0');
+  signal w1_data, w2_data, rd_q : std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0) := (others => '0');
   -- the copy has a power-of-two depth: labels 1..LABELS_G in 2^CB_C entries, label 2^CB_C sharing
   -- entry 0 with label 0, which is never stored (512 entries, not 513, at 1024²: the copy fits
   -- 72-bit-wide block RAMs, 4 RAMB36 instead of 7 for the thesis' feature set)
@@ -62,10 +65,12 @@ begin
     variable base : std_logic_vector(FB_C - 1 downto 0);
     variable res  : feat_t;
   begin
-    if last_v = '1' and last_lab = r_slot.lab then
-      base := last_data;
+    if w1_v = '1' and w1_lab = r_slot.lab then
+      base := w1_data;
+    elsif w2_v = '1' and w2_lab = r_slot.lab then
+      base := w2_data;
     else
-      base := rd_data;
+      base := rd_q;
     end if;
     if r_slot.is_new = '1' or r_slot.gvalid = '0' then
       res := r_feat;
@@ -85,14 +90,22 @@ begin
   p_reg : process (Clk)
   begin
     if rising_edge(Clk) then
-      r_slot    <= In_Slot;
-      r_feat    <= In_Feat;
-      last_v    <= we;
-      last_lab  <= r_slot.lab;
-      last_data <= wr_data_i;
+      q_slot  <= In_Slot;
+      q_feat  <= In_Feat;
+      rd_q    <= rd_data;
+      r_slot  <= q_slot;
+      r_feat  <= q_feat;
+      w1_v    <= we;
+      w1_lab  <= r_slot.lab;
+      w1_data <= wr_data_i;
+      w2_v    <= w1_v;
+      w2_lab  <= w1_lab;
+      w2_data <= w1_data;
       if Rst = '1' then
+        q_slot <= SLOT_NONE_C;
         r_slot <= SLOT_NONE_C;
-        last_v <= '0';
+        w1_v   <= '0';
+        w2_v   <= '0';
       end if;
     end if;
   end process;
@@ -100,5 +113,6 @@ begin
   Wr_En    <= we;
   Wr_Addr  <= wr_addr_i;
   Wr_Data  <= wr_data_i;
-  Out_Slot <= r_slot;
+  Out_Slot     <= r_slot;
+  Out_NextSlot <= q_slot;
 end architecture;

@@ -13,6 +13,9 @@
 -- free-label pool. Join-queue entries take priority over finished labels.
 -- The free-label pool is a counter of never-used labels plus a queue of
 -- returned ones, so the start-up state takes one clock instead of one per label.
+-- The RAM's read words pass a register before any decision: a state that reads
+-- is followed by one wait clock, and the next state works on registers only
+-- (the block RAM's clock-to-output time would otherwise start every slow path).
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -121,14 +124,19 @@ architecture rtl of bt_linked_labels is
     rel2_v     : std_logic;
     rel2       : label_t;
     in_use     : natural range 0 to LABELS_G;
+    rd_wait    : std_logic;   -- a read was issued: its words reach the registers in this clock
+    pend_cmd   : mcmd_t;      -- a store command held back to the wait clock
+    pend_lab   : label_t;
   end record;
   constant REG_INIT_C : reg_t := (
     state => STARTUP_S, ja => (others => '0'), jb => (others => '0'), f => (others => '0'),
     ma => (others => '0'), mb => (others => '0'), ea => WORD_NONE_C, eb => WORD_NONE_C, ef => WORD_NONE_C,
     em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
-    next_new => 0, rel2_v => '0', rel2 => (others => '0'), in_use => 0);
+    next_new => 0, rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
+    pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
   signal r, rin : reg_t := REG_INIT_C;
+  signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
 
   signal a_addr, b_addr : natural range 0 to LABELS_G;
   signal a_we, b_we     : std_logic;
@@ -194,12 +202,12 @@ begin
 
     procedure rd_a(addr : label_t) is
     begin
-      aa := addr;
+      aa := addr; v.rd_wait := '1';
     end procedure;
 
     procedure rd_b(addr : label_t) is
     begin
-      ba := addr;
+      ba := addr; v.rd_wait := '1';
     end procedure;
 
     procedure wr_a(addr : label_t; w : word_t) is
@@ -231,14 +239,21 @@ begin
     cmd := MC_NONE_S; cmd_lab := (others => '0');
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
-    e1 := unpack(a_rd);
+    e1 := unpack(a_q);
     ec := WORD_NONE_C;
     ep := WORD_NONE_C;
-    e2 := unpack(b_rd);
+    e2 := unpack(b_q);
+    v.rd_wait := '0';
 
     -- an if-chain, not a case: GHDL 2.0 writes a case on an enumeration without a default,
     -- from which Yosys would infer latches
-    if r.state = STARTUP_S then
+    if r.rd_wait = '1' then
+        -- the words read in the last clock are registered now; the state goes on next clock
+        command(r.pend_cmd, r.pend_lab);
+        v.pend_cmd := MC_NONE_S;
+        v.pend_lab := (others => '0');
+
+    elsif r.state = STARTUP_S then
         v.next_new := 0;
         v.in_use   := 0;
         dispatch;
@@ -435,6 +450,14 @@ begin
         v.state := IDLE_S;
     end if;
 
+    -- a store that starts with a read leaves in the wait clock, so that a merge of the next state
+    -- still comes in the clock right after its STORE_B (bt_merge_features takes B from the RAM)
+    if v.rd_wait = '1' and (cmd = MC_STORE_A_S or cmd = MC_STORE_B_S) then
+      v.pend_cmd := cmd;
+      v.pend_lab := cmd_lab;
+      cmd := MC_NONE_S;
+    end if;
+
     -- pool bookkeeping
     if Pool_Pop = '1' and fl_valid = '0' and r.next_new < LABELS_G then
       v.next_new := r.next_new + 1;
@@ -490,6 +513,8 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
+      a_q <= a_rd;
+      b_q <= b_rd;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
       if Rst = '1' then
