@@ -45,6 +45,8 @@ architecture rtl of bt_join_features is
   signal w1_v, w2_v     : std_logic := '0';
   signal w1_lab, w2_lab : label_t := (others => '0');
   signal w1_data, w2_data, rd_q : std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0) := (others => '0');
+  -- the bypass choice, compared one clock ahead (the select drives every bit of the record)
+  signal sel1, sel2     : std_logic := '0';
   -- the copy has a power-of-two depth: labels 1..LABELS_G in 2^CB_C entries, label 2^CB_C sharing
   -- entry 0 with label 0, which is never stored (512 entries, not 513, at 1024²: the copy fits
   -- 72-bit-wide block RAMs, 4 RAMB36 instead of 7 for the thesis' feature set)
@@ -65,9 +67,9 @@ begin
     variable base : std_logic_vector(FB_C - 1 downto 0);
     variable res  : feat_t;
   begin
-    if w1_v = '1' and w1_lab = r_slot.lab then
+    if sel1 = '1' then
       base := w1_data;
-    elsif w2_v = '1' and w2_lab = r_slot.lab then
+    elsif sel2 = '1' then
       base := w2_data;
     else
       base := rd_q;
@@ -101,11 +103,16 @@ begin
       w2_v    <= w1_v;
       w2_lab  <= w1_lab;
       w2_data <= w1_data;
+      -- in the next clock, w1 is this clock's write and w2 the last one
+      sel1 <= '1' when we = '1' and r_slot.lab = q_slot.lab else '0';
+      sel2 <= '1' when w1_v = '1' and w1_lab = q_slot.lab else '0';
       if Rst = '1' then
         q_slot <= SLOT_NONE_C;
         r_slot <= SLOT_NONE_C;
         w1_v   <= '0';
         w2_v   <= '0';
+        sel1   <= '0';
+        sel2   <= '0';
       end if;
     end if;
   end process;

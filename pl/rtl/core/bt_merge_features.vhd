@@ -3,12 +3,15 @@
 -- merge-features). Commands from bt_linked_labels, each with a label:
 --   STORE_A  read the label's record into buffer A (in the next clock)
 --   STORE_B  read the label's record; it is buffer B in the next clock
---   MERGE    (right after STORE_B) write A merged with B to the label
+--   MERGE    (right after STORE_B) write A merged with B to the label, in the
+--            next clock; the clock after a MERGE carries no command that reads
+--            (bt_linked_labels never issues one there; simulation checks it)
 --   MERGE_SEND  send A merged with B out as a finished region
 --   SEND     send the label's record out
 --   FRAME    send the frame-done marker out
--- Every output appears two clocks after its command, so outputs keep the
--- order of their commands. The x-y bias is removed at the output.
+-- The RAM's output goes into a register before it is combined. Every output
+-- appears two clocks after its command, so outputs keep the order of their
+-- commands. The x-y bias is removed at the output.
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -41,7 +44,9 @@ architecture rtl of bt_merge_features is
   signal last_cmd  : mcmd_t := MC_NONE_S;
   signal buf_a     : feat_t := FEAT_ZERO_C;
   signal s0_kind   : kind_t := K_NONE;
-  signal s0_feat   : feat_t := FEAT_ZERO_C;
+  signal rd_q      : feat_t := FEAT_ZERO_C;   -- the RAM's output of the last clock
+  signal wr_pend   : std_logic := '0';        -- the MERGE of the last clock writes now
+  signal wr_lab    : label_t := (others => '0');
   signal s1_region : std_logic := '0';
   signal s1_frame  : std_logic := '0';
   signal s1_feat   : feat_t := FEAT_ZERO_C;
@@ -50,17 +55,30 @@ architecture rtl of bt_merge_features is
   constant XB_C    : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
 begin
   rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
-  merged  <= feat_trim(feat_merge(buf_a, rd_feat), WIDTHS_G);
+  merged  <= feat_trim(feat_merge(buf_a, rd_q), WIDTHS_G);
 
-  Ram_Addr <= lab_addr(Mc_Label, LABELS_G);
-  Ram_We   <= '1' when Mc_Cmd = MC_MERGE_S else '0';
+  Ram_Addr <= lab_addr(wr_lab, LABELS_G) when wr_pend = '1' else lab_addr(Mc_Label, LABELS_G);
+  Ram_We   <= wr_pend;
   Ram_Wr   <= feat_pack(merged, WIDTHS_G)(feat_bits(WIDTHS_G) - 1 downto 0);
+
+  -- pragma translate_off
+  p_check : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      assert not (wr_pend = '1' and Mc_Cmd /= MC_NONE_S and Mc_Cmd /= MC_FRAME_S)
+        report "bt_merge_features: a command needs the RAM in the clock of a MERGE's write" severity failure;
+    end if;
+  end process;
+  -- pragma translate_on
 
   p_reg : process (Clk)
     variable f    : feat_t;
   begin
     if rising_edge(Clk) then
       last_cmd <= Mc_Cmd;
+      rd_q     <= rd_feat;
+      wr_pend  <= '1' when Mc_Cmd = MC_MERGE_S else '0';
+      wr_lab   <= Mc_Label;
       if last_cmd = MC_STORE_A_S then
         buf_a <= rd_feat;
       end if;
@@ -75,12 +93,11 @@ begin
       else
         s0_kind <= K_NONE;
       end if;
-      s0_feat <= merged;
       -- stage 1: the output
       if s0_kind = K_SEND then
-        f := rd_feat;
+        f := rd_feat;  -- read in the clock of the SEND
       else
-        f := s0_feat;
+        f := merged;
       end if;
       -- remove the bias in integer arithmetic (x-y fits easily; GHDL 2.0 writes a 64-bit constant
       -- operand of a subtraction as a Verilog string literal, which is a different number)
@@ -96,6 +113,7 @@ begin
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then
         last_cmd  <= MC_NONE_S;
+        wr_pend   <= '0';
         s0_kind   <= K_NONE;
         s1_region <= '0';
         s1_frame  <= '0';
