@@ -12,7 +12,8 @@
 -- between two finished labels, into the master, and returns labels to the
 -- free-label pool. Join-queue entries take priority over finished labels.
 -- The free-label pool is a counter of never-used labels plus a queue of
--- returned ones, so the start-up state takes one clock instead of one per label.
+-- returned ones, so the start-up state takes one clock instead of one per label;
+-- its head waits in a register for the first pass.
 -- The RAM's read words pass a register before any decision: a state that reads
 -- is followed by one wait clock, and the next state works on registers only
 -- (the block RAM's clock-to-output time would otherwise start every slow path).
@@ -121,6 +122,8 @@ architecture rtl of bt_linked_labels is
     last_b     : label_t;
     first_fin  : std_logic;
     next_new   : natural range 0 to LABELS_G;
+    head_v     : std_logic;   -- the pool's head, offered to the first pass
+    head_lab   : label_t;
     rel2_v     : std_logic;
     rel2       : label_t;
     in_use     : natural range 0 to LABELS_G;
@@ -133,7 +136,7 @@ architecture rtl of bt_linked_labels is
     ma => (others => '0'), mb => (others => '0'), ea => WORD_NONE_C, eb => WORD_NONE_C, ef => WORD_NONE_C,
     em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
-    next_new => 0, rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
+    next_new => 0, head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
@@ -163,10 +166,11 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Push => fl_push, In_Data => fl_din, In_Full => fl_full,
               Out_Valid => fl_valid, Out_Data => fl_dout, Out_Pop => fl_pop, Level => open);
 
-  -- pool head: a returned label first, else the next never-used one
-  pool_v_i   <= '1' when fl_valid = '1' or r.next_new < LABELS_G else '0';
-  pool_lab_i <= resize(unsigned(fl_dout), 16) when fl_valid = '1' else to_unsigned(r.next_new + 1, 16);
-  fl_pop     <= Pool_Pop and fl_valid;
+  -- pool head (a register): refilled when empty or taken, with a returned label first, else the next
+  -- never-used one
+  pool_v_i   <= r.head_v;
+  pool_lab_i <= r.head_lab;
+  fl_pop     <= '1' when (r.head_v = '0' or Pool_Pop = '1') and fl_valid = '1' else '0';
 
   p_comb : process (all)
     variable v        : reg_t;
@@ -459,8 +463,17 @@ begin
     end if;
 
     -- pool bookkeeping
-    if Pool_Pop = '1' and fl_valid = '0' and r.next_new < LABELS_G then
-      v.next_new := r.next_new + 1;
+    if r.head_v = '0' or Pool_Pop = '1' then
+      if fl_valid = '1' then
+        v.head_v := '1';
+        v.head_lab := resize(unsigned(fl_dout), 16);
+      elsif r.next_new < LABELS_G then
+        v.head_v := '1';
+        v.head_lab := to_unsigned(r.next_new + 1, 16);
+        v.next_new := r.next_new + 1;
+      else
+        v.head_v := '0';
+      end if;
     end if;
     fl_push <= '0';
     fl_din  <= (others => '0');
