@@ -187,18 +187,42 @@ begin
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
 
+    -- the next operation; when this clock leaves both RAM ports free (and is no MERGE, which keeps
+    -- the next clock free of reading commands), its first step happens right here: a new label's
+    -- subset is written, or the words of a join's labels or of a finished label are read
+    -- (checkJoin and getFinished are then skipped)
     procedure dispatch is
+      variable free : boolean;
+      variable na   : label_t;
     begin
       disp := '1';
+      free := awe = '0' and bwe = '0' and v.rd_wait = '0' and cmd /= MC_MERGE_S;
+      na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
       if jq_v = '1' then
         jpop := '1';
-        v.ja := resize(unsigned(jq_d(31 downto 16)), 16);
-        v.jb := resize(unsigned(jq_d(15 downto 0)), 16);
-        v.state := CHECK_JOIN_S;
+        v.ja := na;
+        v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
+        if not free then
+          v.state := CHECK_JOIN_S;
+        elsif unsigned(jq_d(LW_C - 1 downto 0)) = 0 then
+          aa := na; awe := '1';
+          aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+          v.state := IDLE_S;
+        else
+          aa := na; ba := v.jb; v.rd_wait := '1';
+          v.state := CHECK_MASTERS_S;
+        end if;
       elsif fq_v = '1' then
         fpop := '1';
         v.f := fq_l;
-        v.state := GET_FINISHED_S;
+        if free and fq_l /= 0 then
+          aa := fq_l; v.rd_wait := '1';
+          v.pend_cmd := MC_STORE_A_S;  -- leaves in the wait clock, like the store of getFinished
+          v.pend_lab := fq_l;
+          v.state := CHECK_FINISHED_S;
+        else
+          v.state := GET_FINISHED_S;
+        end if;
       else
         v.state := IDLE_S;
       end if;
