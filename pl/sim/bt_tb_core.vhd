@@ -515,6 +515,9 @@ begin
         prv(to_integer(dbg.b_addr)) := to_integer(dbg.b_prv);
         mst(to_integer(dbg.b_addr)) := to_integer(dbg.b_mst);
         fin(to_integer(dbg.b_addr)) := dbg.b_fin = '1';
+        if to_integer(dbg.b_mst) = to_integer(dbg.b_addr) and dbg.b_prv = 0 and dbg.b_nxt = 0 and dbg.b_fin = '0' then
+          in_ds(to_integer(dbg.b_addr)) := true;  -- a new subset, written through port B
+        end if;
         touch_list(n_touched) := to_integer(dbg.b_addr);
         n_touched := n_touched + 1;
       end if;

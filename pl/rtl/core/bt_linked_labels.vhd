@@ -128,6 +128,7 @@ architecture rtl of bt_linked_labels is
     rel2       : label_t;
     in_use     : natural range 0 to LABELS_G;
     rd_wait    : std_logic;   -- a read was issued: its words reach the registers in this clock
+    f_on_b     : std_logic;   -- the finished label's word was read through port B
     pend_cmd   : mcmd_t;      -- a store command held back to the wait clock
     pend_lab   : label_t;
   end record;
@@ -137,7 +138,7 @@ architecture rtl of bt_linked_labels is
     em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
     next_new => 0, head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
-    pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
+    f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
 
@@ -196,32 +197,45 @@ begin
       variable na   : label_t;
     begin
       disp := '1';
-      free := awe = '0' and bwe = '0' and v.rd_wait = '0' and cmd /= MC_MERGE_S;
+      -- a port is free when this clock does not write through it (a dispatching state reads nothing)
+      free := cmd /= MC_MERGE_S;
       na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+      v.f_on_b := '0';
       if jq_v = '1' then
         jpop := '1';
         v.ja := na;
         v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
-        if not free then
-          v.state := CHECK_JOIN_S;
-        elsif unsigned(jq_d(LW_C - 1 downto 0)) = 0 then
-          aa := na; awe := '1';
-          aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
-          v.state := IDLE_S;
-        else
+        v.state := CHECK_JOIN_S;
+        if free and unsigned(jq_d(LW_C - 1 downto 0)) = 0 then
+          -- a new label is in no subset yet: no other access of this clock can touch it
+          if awe = '0' then
+            aa := na; awe := '1';
+            aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            v.state := IDLE_S;
+          elsif bwe = '0' then
+            ba := na; bwe := '1';
+            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            v.state := IDLE_S;
+          end if;
+        elsif free and awe = '0' and bwe = '0' then
           aa := na; ba := v.jb; v.rd_wait := '1';
           v.state := CHECK_MASTERS_S;
         end if;
       elsif fq_v = '1' then
         fpop := '1';
         v.f := fq_l;
+        v.state := GET_FINISHED_S;
         if free and fq_l /= 0 then
-          aa := fq_l; v.rd_wait := '1';
-          v.pend_cmd := MC_STORE_A_S;  -- leaves in the wait clock, like the store of getFinished
-          v.pend_lab := fq_l;
-          v.state := CHECK_FINISHED_S;
-        else
-          v.state := GET_FINISHED_S;
+          -- the store leaves in the wait clock, like the store of getFinished
+          if awe = '0' and bwe = '0' then
+            aa := fq_l; v.rd_wait := '1';
+            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
+            v.state := CHECK_FINISHED_S;
+          elsif bwe = '0' and aa /= fq_l then
+            ba := fq_l; v.rd_wait := '1'; v.f_on_b := '1';
+            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
+            v.state := CHECK_FINISHED_S;
+          end if;
         end if;
       else
         v.state := IDLE_S;
@@ -236,6 +250,13 @@ begin
     procedure rd_b(addr : label_t) is
     begin
       ba := addr; v.rd_wait := '1';
+    end procedure;
+
+    -- a read whose word the state after the next one takes (the next state neither waits nor
+    -- touches that label)
+    procedure rd_b_early(addr : label_t) is
+    begin
+      ba := addr;
     end procedure;
 
     procedure wr_a(addr : label_t; w : word_t) is
@@ -280,6 +301,10 @@ begin
         command(r.pend_cmd, r.pend_lab);
         v.pend_cmd := MC_NONE_S;
         v.pend_lab := (others => '0');
+        -- a finished child: its previous element is read now, for closeGap two clocks later
+        if r.state = CHECK_MASTER_FIN_S and r.ef.prv /= r.m then
+          aa := r.ef.prv;
+        end if;
 
     elsif r.state = STARTUP_S then
         v.next_new := 0;
@@ -324,19 +349,25 @@ begin
         else
           v.ea := e1; v.eb := e2;
         end if;
+        -- the first element to walk (B's first child, else A's) is read now for the state after next
         if e1.fin = '1' and e2.fin = '1' then
           command(MC_STORE_A_S, v.mb);   -- B's features into buffer A
+          rd_b_early(v.eb.nxt);
           v.state := JOIN_FIN_MASTERS_S;
         else
           wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
+          if v.eb.nxt /= 0 then
+            rd_b_early(v.eb.nxt);
+          else
+            rd_b_early(v.ea.nxt);
+          end if;
           v.buf_child := v.ea.nxt;
           v.state := CORRECT_MASTERS_S;
         end if;
 
     elsif r.state = CORRECT_MASTERS_S then
         if r.eb.nxt /= 0 then
-          wr_a(r.mb, mk(r.eb.nxt, r.ma, r.ma, '0'));
-          rd_b(r.eb.nxt);
+          wr_a(r.mb, mk(r.eb.nxt, r.ma, r.ma, '0'));  -- B's first child: read by checkMasterFlags
           v.c := r.eb.nxt;
           v.new_master := r.ma;
           v.first_fin := '0';
@@ -344,8 +375,7 @@ begin
         else
           wr_a(r.mb, mk(r.buf_child, r.ma, r.ma, '0'));
           if r.buf_child /= 0 then
-            rd_b(r.buf_child);
-            v.last_b := r.mb;
+            v.last_b := r.mb;                        -- A's first child: read by checkMasterFlags
             v.state := CORRECT_LAST_CHILD_S;
           else
             dispatch;
@@ -355,8 +385,7 @@ begin
     elsif r.state = JOIN_FIN_MASTERS_S then
         -- both masters finished (figure 3.11): B leaves, its children follow A
         wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1', sat_add(r.ea.size, r.eb.size)));
-        rd_b(r.eb.nxt);
-        v.c := r.eb.nxt;
+        v.c := r.eb.nxt;                             -- its word was read by checkMasterFlags
         v.buf_child := r.ea.nxt;
         v.new_master := r.ma;
         v.first_fin := '1';
@@ -402,6 +431,9 @@ begin
         end if;
 
     elsif r.state = CHECK_FINISHED_S then
+        if r.f_on_b = '1' then
+          e1 := e2;
+        end if;
         v.ef := e1;
         if e1.mst = r.f and e1.nxt = 0 then
           command(MC_SEND_S, r.f);       -- a region of one label: done
@@ -424,10 +456,7 @@ begin
         if e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
         end if;
-        if r.ef.prv /= r.m then
-          rd_a(r.ef.prv);
-        end if;
-        v.state := CLOSE_GAP_S;
+        v.state := CLOSE_GAP_S;  -- the previous element's word was read in the wait clock
 
     elsif r.state = CLOSE_GAP_S then
         if r.ef.prv = r.m then
