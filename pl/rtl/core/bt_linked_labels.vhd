@@ -13,7 +13,9 @@
 -- free-label pool. Join-queue entries take priority over finished labels.
 -- The free-label pool is a counter of never-used labels plus a queue of
 -- returned ones, so the start-up state takes one clock instead of one per label;
--- its head waits in a register for the first pass.
+-- its head waits in a register for the first pass. The heads of the join queue
+-- and of the finished queue wait in registers too (a dispatch then starts from
+-- flip-flops, not from the queues' block-RAM outputs).
 -- The RAM's read words pass a register before any decision: a state that reads
 -- is followed by one wait clock, and the next state works on registers only
 -- (the block RAM's clock-to-output time would otherwise start every slow path).
@@ -122,6 +124,10 @@ architecture rtl of bt_linked_labels is
     last_b     : label_t;
     first_fin  : std_logic;
     next_new   : natural range 0 to LABELS_G;
+    jh_v       : std_logic;   -- join-queue head
+    jh_d       : std_logic_vector(31 downto 0);
+    fh_v       : std_logic;   -- finished-queue head
+    fh_l       : label_t;
     head_v     : std_logic;   -- the pool's head, offered to the first pass
     head_lab   : label_t;
     rel2_v     : std_logic;
@@ -137,7 +143,7 @@ architecture rtl of bt_linked_labels is
     ma => (others => '0'), mb => (others => '0'), ea => WORD_NONE_C, eb => WORD_NONE_C, ef => WORD_NONE_C,
     em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
-    next_new => 0, head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
+    next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
@@ -280,7 +286,7 @@ begin
     end procedure;
   begin
     -- read the queue heads here, so that they are in the sensitivity list of this process
-    jq_v := Jq_Valid; jq_d := Jq_Data; fq_v := Fq_Valid; fq_l := Fq_Label;
+    jq_v := r.jh_v; jq_d := r.jh_d; fq_v := r.fh_v; fq_l := r.fh_l;
     v := r;
     aa := (others => '0'); ba := (others => '0');
     awe := '0'; bwe := '0';
@@ -551,8 +557,19 @@ begin
     b_addr <= lab_addr(ba, LABELS_G);
     a_we <= awe; b_we <= bwe;
     a_wr <= pack(aw); b_wr <= pack(bw);
-    jq_pop_i <= jpop;
-    fq_pop_i <= fpop;
+    -- queue heads: refilled when empty or taken (read the queues here, for the sensitivity list)
+    jq_pop_i <= '0';
+    fq_pop_i <= '0';
+    if r.jh_v = '0' or jpop = '1' then
+      v.jh_v := Jq_Valid;
+      v.jh_d := Jq_Data;
+      jq_pop_i <= Jq_Valid;
+    end if;
+    if r.fh_v = '0' or fpop = '1' then
+      v.fh_v := Fq_Valid;
+      v.fh_l := Fq_Label;
+      fq_pop_i <= Fq_Valid;
+    end if;
     cmd_i <= cmd;
     cmd_lab_i <= cmd_lab;
 
