@@ -60,10 +60,10 @@ ZED_TIMING = CameraTiming(stall_prob=0.15, seed=5)  # an 85 MHz camera into the 
 
 
 def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
-              progress=None, timing: CameraTiming = ZED_TIMING) -> ClassResult:
+              progress=None, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True) -> ClassResult:
     h, w = images[0].shape
     res = ClassResult(name, w, h)
-    size = CoreSize(w, h)
+    size = CoreSize(w, h, ds_rd_reg=ds_rd_reg)
     worst = -1
     for i in range(0, len(images), batch):
         chunk = images[i:i + batch]
@@ -90,13 +90,14 @@ def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
     return res
 
 
-def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: int = 128) -> dict:
+def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: int = 128,
+                       ds_rd_reg: bool = True) -> dict:
     """Hill climbing on a small image: mutations that raise label use or frame-done latency are kept."""
     rng = np.random.default_rng(seed)
     best = noise_binary(rng, w, h)
 
     def score(img):
-        fr = run_verilator([img], CFG, size=CoreSize(w, h))[0]
+        fr = run_verilator([img], CFG, size=CoreSize(w, h, ds_rd_reg=ds_rd_reg))[0]
         want = run_frame(img, CFG)
         exact = sorted(map(region_key, want.regions)) == sorted(map(region_key, fr.regions))
         return (fr.status["max_labels"], fr.status["frame_done_latency"]), exact, fr.status
@@ -119,7 +120,7 @@ def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: i
 
 
 def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int, out: Path,
-                 seed: int = 1, timing: CameraTiming = ZED_TIMING) -> dict:
+                 seed: int = 1, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     results = []
@@ -129,14 +130,15 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
     with tqdm(total=total, desc="campaign", unit="frame") as bar:
         for w, h in sizes:
             imgs = [noise_binary(rng, w, h) for _ in range(n)]
-            results.append(run_class("noise", imgs, out, progress=bar, timing=timing))
+            results.append(run_class("noise", imgs, out, progress=bar, timing=timing, ds_rd_reg=ds_rd_reg))
         if objects:
             imgs = [(random_objects(seed * 1000 + i).image >= 1).astype(np.uint8) * 255 for i in range(objects)]
-            results.append(run_class("objects", imgs, out, progress=bar, timing=timing))
+            results.append(run_class("objects", imgs, out, progress=bar, timing=timing, ds_rd_reg=ds_rd_reg))
     report = {"frames_per_size": n, "classes": [r.summary() for r in results],
-              "camera": {"stall_prob": timing.stall_prob, "hblank": timing.hblank, "vblank": timing.vblank}}
+              "camera": {"stall_prob": timing.stall_prob, "hblank": timing.hblank, "vblank": timing.vblank},
+              "ds_rd_reg": ds_rd_reg}
     if search:
-        report["adversarial_search"] = adversarial_search(out, search, seed)
+        report["adversarial_search"] = adversarial_search(out, search, seed, ds_rd_reg=ds_rd_reg)
     report["mismatches"] = sum(r.mismatches for r in results) + report.get("adversarial_search", {}).get(
         "mismatches", 0)
     report["overflows"] = sum(r.overflows for r in results)
@@ -149,7 +151,8 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
 def markdown(rep: dict) -> str:
     lines = ["# Measurement campaign (Verilator netlist, sizing of thesis eqs. 3.25-3.27)", "",
              f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
-             f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks.", "",
+             f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks. Core: DS_RD_REG_G = "
+             f"{str(rep.get('ds_rd_reg', True)).lower()}.", "",
              f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
              f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**.", "",
              "| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
@@ -204,13 +207,16 @@ def plot(results: list[ClassResult], path: Path) -> None:
 @click.option("--seed", type=int, default=1, show_default=True)
 @click.option("--stall-prob", type=click.FloatRange(0.0, 0.95), default=0.15, show_default=True,
               help="Idle clocks of the camera stream (0.15: 85 MHz camera, 100 MHz core; 0: full load).")
-def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob) -> None:
+@click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
+              help="Core built with the equivalence unit's RAM words registered (faster clock) or not.")
+def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg) -> None:
     """Queue sizing, exactness and latency over many frames (JSON, Markdown, PNG)."""
     try:
         size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
     except ValueError:
         raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
-    rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5))
+    rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5),
+                       ds_rd_reg)
     click.echo((Path(out) / "campaign.md").read_text())
     if rep["mismatches"] or rep["overflows"]:
         raise click.ClickException(f"{rep['mismatches']} mismatches, {rep['overflows']} overflowed frames")

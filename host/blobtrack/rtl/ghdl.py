@@ -62,6 +62,9 @@ class CoreSize:
     max_height: int
     labels: int | None = None
     join_depth: int | None = None
+    # the equivalence unit registers its RAM's words (bt_core's DS_RD_REG_G): a faster clock, but
+    # more clocks per operation; False is the thesis' timing
+    ds_rd_reg: bool = True
 
     @property
     def n_labels(self) -> int:
@@ -189,6 +192,7 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
         gen = {
             "LIST_FILE": str(d / "frames.lst"), "OUT_FILE": str(d / "out.txt"),
             "MAX_W": size.max_width, "MAX_H": size.max_height, "LABELS": size.n_labels, "JQ_DEPTH": size.n_join,
+            "DS_RD_REG": int(size.ds_rd_reg),
             "THRESHOLD": cfg.threshold, "WEIGHT_OFFS": int(cfg.weight == "offset"), "MIN_COUNT": cfg.min_count,
             "MAX_COUNT": min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1),
             "ROI_X0": roi[0], "ROI_Y0": roi[1], "ROI_X1": min(roi[2], 65535), "ROI_Y1": min(roi[3], 65535),

@@ -35,7 +35,7 @@ def netlist(size: CoreSize, out: Path) -> Path:
     for f in RTL_FILES:
         _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], work)
     gen = {"MAX_W_G": size.max_width, "MAX_H_G": size.max_height, "LABELS_G": size.n_labels,
-           "JQ_DEPTH_G": size.n_join}
+           "JQ_DEPTH_G": size.n_join, "DS_RD_REG_G": str(size.ds_rd_reg).lower()}
     res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}", *[f"-g{k}={v}" for k, v in gen.items()],
                 "--out=verilog", "bt_core_top"], work)
     path = out / "bt_core.v"
@@ -49,7 +49,7 @@ def build(size: CoreSize) -> Path:
         if shutil.which(tool) is None:
             raise SimulationError(f"{tool} is not installed (run `make setup`)")
     # -march=native: the cached model belongs to this CPU, so the CPU is part of its key
-    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, cpu_model())).encode()
+    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, size.ds_rd_reg, cpu_model())).encode()
 
     def compile_model(tmp: Path) -> None:
         v = netlist(size, tmp)

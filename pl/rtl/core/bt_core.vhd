@@ -24,6 +24,8 @@ entity bt_core is
     LABELS_G   : positive := 512;    -- max(MAX_W/2, 128), eq. 3.25
     JQ_DEPTH_G : positive := 128;    -- max(MAX_W/8, 32), eq. 3.27
     FRAMES_G   : positive := 16;     -- frames in flight with their own status
+    -- the equivalence unit registers its RAM's words (faster clock, more clocks per operation)
+    DS_RD_REG_G : boolean := true;
     -- optional feature groups (count and bounding box are always built)
     FEAT_COG_G      : boolean := true;   -- sum_x, sum_y
     FEAT_WEIGHTED_G : boolean := true;   -- sum_w, sum_wx, sum_wy
@@ -147,7 +149,7 @@ begin
               Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
 
   u_linked : entity work.bt_linked_labels
-    generic map (LABELS_G => LABELS_G)
+    generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
               Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,

@@ -17,6 +17,7 @@ entity bt_core_top is
     LABELS_G        : positive := 512;
     JQ_DEPTH_G      : positive := 128;
     FRAMES_G        : positive := 16;
+    DS_RD_REG_G     : boolean  := true;
     FEAT_COG_G      : boolean := true;
     FEAT_WEIGHTED_G : boolean := true;
     FEAT_OCTAGON_G  : boolean := true;
@@ -87,7 +88,7 @@ begin
 
   u_core : entity work.bt_core
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
-                 FRAMES_G => FRAMES_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
+                 FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
                  FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G)
     port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,
               In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, Cfg_Enable => cfg_enable_r,

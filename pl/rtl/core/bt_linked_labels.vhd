@@ -16,9 +16,11 @@
 -- its head waits in a register for the first pass. The heads of the join queue
 -- and of the finished queue wait in registers too (a dispatch then starts from
 -- flip-flops, not from the queues' block-RAM outputs).
--- The RAM's read words pass a register before any decision: a state that reads
--- is followed by one wait clock, and the next state works on registers only
--- (the block RAM's clock-to-output time would otherwise start every slow path).
+-- With DS_RD_REG_G (the default) the RAM's read words pass a register before any
+-- decision: a state that reads is followed by one wait clock, and the next state
+-- works on registers only (the block RAM's clock-to-output time would otherwise
+-- start the slowest path). Without it, a word is used in the clock after its
+-- read, as in the thesis: a slower clock, but fewer clocks per operation.
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -27,7 +29,8 @@ use work.bt_core_pkg.all;
 
 entity bt_linked_labels is
   generic (
-    LABELS_G : positive := 512
+    LABELS_G    : positive := 512;
+    DS_RD_REG_G : boolean  := true   -- register the disjoint-set RAM's words (see above)
   );
   port (
     Clk        : in  std_logic;
@@ -147,6 +150,15 @@ architecture rtl of bt_linked_labels is
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
+  signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
+  function wait_flag return std_logic is
+  begin
+    if DS_RD_REG_G then
+      return '1';
+    end if;
+    return '0';
+  end function;
+  constant WAIT_C : std_logic := wait_flag;  -- a read is followed by a wait clock
 
   signal a_addr, b_addr : natural range 0 to LABELS_G;
   signal a_we, b_we     : std_logic;
@@ -172,6 +184,9 @@ begin
     generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G)
     port map (Clk => Clk, Rst => Rst, In_Push => fl_push, In_Data => fl_din, In_Full => fl_full,
               Out_Valid => fl_valid, Out_Data => fl_dout, Out_Pop => fl_pop, Level => open);
+
+  a_w <= a_q when DS_RD_REG_G else a_rd;
+  b_w <= b_q when DS_RD_REG_G else b_rd;
 
   -- pool head (a register): refilled when empty or taken, with a returned label first, else the next
   -- never-used one
@@ -224,7 +239,7 @@ begin
             v.state := IDLE_S;
           end if;
         elsif free and awe = '0' and bwe = '0' then
-          aa := na; ba := v.jb; v.rd_wait := '1';
+          aa := na; ba := v.jb; v.rd_wait := WAIT_C;
           v.state := CHECK_MASTERS_S;
         end if;
       elsif fq_v = '1' then
@@ -234,11 +249,11 @@ begin
         if free and fq_l /= 0 then
           -- the store leaves in the wait clock, like the store of getFinished
           if awe = '0' and bwe = '0' then
-            aa := fq_l; v.rd_wait := '1';
+            aa := fq_l; v.rd_wait := WAIT_C;
             v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
             v.state := CHECK_FINISHED_S;
           elsif bwe = '0' and aa /= fq_l then
-            ba := fq_l; v.rd_wait := '1'; v.f_on_b := '1';
+            ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
             v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
             v.state := CHECK_FINISHED_S;
           end if;
@@ -250,12 +265,12 @@ begin
 
     procedure rd_a(addr : label_t) is
     begin
-      aa := addr; v.rd_wait := '1';
+      aa := addr; v.rd_wait := WAIT_C;
     end procedure;
 
     procedure rd_b(addr : label_t) is
     begin
-      ba := addr; v.rd_wait := '1';
+      ba := addr; v.rd_wait := WAIT_C;
     end procedure;
 
     -- a read whose word the state after the next one takes (the next state neither waits nor
@@ -294,10 +309,10 @@ begin
     cmd := MC_NONE_S; cmd_lab := (others => '0');
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
-    e1 := unpack(a_q);
+    e1 := unpack(a_w);
     ec := WORD_NONE_C;
     ep := WORD_NONE_C;
-    e2 := unpack(b_q);
+    e2 := unpack(b_w);
     v.rd_wait := '0';
 
     -- an if-chain, not a case: GHDL 2.0 writes a case on an enumeration without a default,
@@ -356,13 +371,18 @@ begin
           v.ea := e1; v.eb := e2;
         end if;
         -- the first element to walk (B's first child, else A's) is read now for the state after next
+        -- (without the read register the next state reads it)
         if e1.fin = '1' and e2.fin = '1' then
           command(MC_STORE_A_S, v.mb);   -- B's features into buffer A
-          rd_b_early(v.eb.nxt);
+          if DS_RD_REG_G then
+            rd_b_early(v.eb.nxt);
+          end if;
           v.state := JOIN_FIN_MASTERS_S;
         else
           wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
-          if v.eb.nxt /= 0 then
+          if not DS_RD_REG_G then
+            null;
+          elsif v.eb.nxt /= 0 then
             rd_b_early(v.eb.nxt);
           else
             rd_b_early(v.ea.nxt);
@@ -374,6 +394,9 @@ begin
     elsif r.state = CORRECT_MASTERS_S then
         if r.eb.nxt /= 0 then
           wr_a(r.mb, mk(r.eb.nxt, r.ma, r.ma, '0'));  -- B's first child: read by checkMasterFlags
+          if not DS_RD_REG_G then
+            rd_b(r.eb.nxt);
+          end if;
           v.c := r.eb.nxt;
           v.new_master := r.ma;
           v.first_fin := '0';
@@ -382,6 +405,9 @@ begin
           wr_a(r.mb, mk(r.buf_child, r.ma, r.ma, '0'));
           if r.buf_child /= 0 then
             v.last_b := r.mb;                        -- A's first child: read by checkMasterFlags
+            if not DS_RD_REG_G then
+              rd_b(r.buf_child);
+            end if;
             v.state := CORRECT_LAST_CHILD_S;
           else
             dispatch;
@@ -392,6 +418,9 @@ begin
         -- both masters finished (figure 3.11): B leaves, its children follow A
         wr_a(r.ma, mk(r.eb.nxt, (others => '0'), r.ma, '1', sat_add(r.ea.size, r.eb.size)));
         v.c := r.eb.nxt;                             -- its word was read by checkMasterFlags
+        if not DS_RD_REG_G then
+          rd_b(r.eb.nxt);
+        end if;
         v.buf_child := r.ea.nxt;
         v.new_master := r.ma;
         v.first_fin := '1';
@@ -432,7 +461,12 @@ begin
           dispatch;
         else
           rd_a(r.f);
-          command(MC_STORE_A_S, r.f);
+          if DS_RD_REG_G then
+            command(MC_STORE_A_S, r.f);  -- leaves in the wait clock
+          else
+            -- issued by checkFinished when a merge needs it (a MERGE may have been the last command)
+            v.pend_cmd := MC_STORE_A_S; v.pend_lab := r.f;
+          end if;
           v.state := CHECK_FINISHED_S;
         end if;
 
@@ -441,6 +475,10 @@ begin
           e1 := e2;
         end if;
         v.ef := e1;
+        if not DS_RD_REG_G then
+          v.pend_cmd := MC_NONE_S;  -- a dispatch's store of this label, without a wait clock to leave in
+          v.pend_lab := (others => '0');
+        end if;
         if e1.mst = r.f and e1.nxt = 0 then
           command(MC_SEND_S, r.f);       -- a region of one label: done
           free_label(r.f);
@@ -449,6 +487,9 @@ begin
           wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1', e1.size));  -- the master finishes first
           dispatch;
         else
+          if not DS_RD_REG_G then
+            command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
+          end if;
           v.m := e1.mst;
           rd_a(e1.mst);
           rd_b(e1.nxt);
@@ -462,7 +503,10 @@ begin
         if e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
         end if;
-        v.state := CLOSE_GAP_S;  -- the previous element's word was read in the wait clock
+        if not DS_RD_REG_G and r.ef.prv /= r.m then
+          rd_a(r.ef.prv);
+        end if;
+        v.state := CLOSE_GAP_S;  -- (with the read register, the previous element was read in the wait clock)
 
     elsif r.state = CLOSE_GAP_S then
         if r.ef.prv = r.m then
