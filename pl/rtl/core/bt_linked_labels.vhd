@@ -209,10 +209,10 @@ begin
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
 
-    -- the next operation; when this clock leaves both RAM ports free (and is no MERGE, which keeps
-    -- the next clock free of reading commands), its first step happens right here: a new label's
-    -- subset is written, or the words of a join's labels or of a finished label are read
-    -- (checkJoin and getFinished are then skipped)
+    -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
+    -- next clock free of reading commands), its first step happens right here: a new label's subset
+    -- is written (either port), or the words of a join's two labels (both ports) or of a finished
+    -- label (port A, else port B) are read; checkJoin and getFinished are then skipped
     procedure dispatch is
       variable free : boolean;
       variable na   : label_t;
@@ -247,7 +247,7 @@ begin
         v.f := fq_l;
         v.state := GET_FINISHED_S;
         if free and fq_l /= 0 then
-          -- the store leaves in the wait clock, like the store of getFinished
+          -- the store leaves in the wait clock (with DS_RD_REG_G), else checkFinished issues it
           if awe = '0' and bwe = '0' then
             aa := fq_l; v.rd_wait := WAIT_C;
             v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
