@@ -4,7 +4,7 @@ VENV  := .venv
 PY    := $(VENV)/bin/python
 STAMP := build/.setup-stamp
 APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
-                device-tree-compiler make python3-venv python3-dev g++
+                device-tree-compiler cppcheck make python3-venv python3-dev g++
 PYTEST_ARGS ?=
 JOBS ?= 2
 
@@ -13,9 +13,10 @@ JOBS ?= 2
 help:
 	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
 	@echo "make test   - run the whole test suite"
+	@echo "make lint   - ruff, cppcheck, C headers with -Werror, GHDL analysis with warnings as errors"
 	@echo "make setup  - install Debian packages and the Python environment (idempotent)"
 
-$(STAMP): host/pyproject.toml scripts/setup.sh
+$(STAMP): host/pyproject.toml scripts/setup.sh Makefile
 	@bash scripts/setup.sh "$(APT_PACKAGES)"
 	@mkdir -p build && touch $@
 
@@ -24,11 +25,11 @@ setup: $(STAMP)
 demo: $(STAMP)
 	$(VENV)/bin/blobtrack demo --frames 3
 
-test: $(STAMP)
+test: lint
 	$(PY) -m pytest -n $(JOBS) --dist load $(PYTEST_ARGS) tests
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check host tests
+	@bash scripts/lint.sh
 
 clean:
 	rm -rf build

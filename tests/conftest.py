@@ -3,7 +3,6 @@ import collections
 
 import numpy as np
 import pytest
-
 from blobtrack.model import RAW_FEATURES, region_key
 
 

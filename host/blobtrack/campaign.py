@@ -150,13 +150,13 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
 
 def markdown(rep: dict) -> str:
     lines = ["# Measurement campaign (Verilator netlist, sizing of thesis eqs. 3.25-3.27)", "",
-             f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
+             (f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
              f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks. Core: DS_RD_REG_G = "
-             f"{str(rep.get('ds_rd_reg', True)).lower()}.", "",
-             f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
-             f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**.", "",
-             "| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
-             "frame-done latency min/median/max | region latency min/median/max |",
+             f"{str(rep.get('ds_rd_reg', True)).lower()}."), "",
+             (f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
+             f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**."), "",
+             ("| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
+             "frame-done latency min/median/max | region latency min/median/max |"),
              "|---|---|---|---|---|---|---|---|"]
     for c in rep["classes"]:
         t = THESIS_TABLE_3_4.get((c["width"], c["height"])) if c["class"] == "noise" else THESIS_OBJECTS
@@ -168,12 +168,12 @@ def markdown(rep: dict) -> str:
                      + (f"{rl['min']}/{rl['median']}/{rl['max']} |" if rl else "- |"))
     if "adversarial_search" in rep:
         a = rep["adversarial_search"]
-        lines += ["", f"Adversarial search ({a['iterations']} mutations of a 126x128 image): labels {a['max_labels']}, "
+        lines += ["", (f"Adversarial search ({a['iterations']} mutations of a 126x128 image): labels {a['max_labels']}, "
                   f"join queue {a['max_join_queue']}, finished queue {a['max_finished_queue']}, frame-done "
-                  f"latency {a['frame_done_latency']} clocks, overflow {a['overflow']}; saved as {a['image']}."]
-    lines += ["", "Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "
+                  f"latency {a['frame_done_latency']} clocks, overflow {a['overflow']}; saved as {a['image']}.")]
+    lines += ["", ("Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "
               "below its last row. Queue figures are peak occupancies. Our finished queue holds every label, so "
-              "it cannot overflow; its peak is reported for comparison with the thesis.", ""]
+              "it cannot overflow; its peak is reported for comparison with the thesis."), ""]
     return "\n".join(lines)
 
 

@@ -185,7 +185,7 @@ def bench(frames, ghdl) -> None:
     run_bench(frames=frames, ghdl=ghdl)
 
 
-from .campaign import campaign_cmd  # noqa: E402
+from .campaign import campaign_cmd
 
 main.add_command(campaign_cmd)
 

@@ -56,8 +56,8 @@ def python_module(reg_list) -> str:
 
 def markdown(reg_list) -> str:
     lines = ["# Register map", "", f"<!-- {HEADER} -->", "",
-             "AXI4-Lite, 32-bit registers, byte addresses. Modes: `r` read, `r_w` read/write, `wpulse` write "
-             "(one-clock pulse), `r_wpulse` read, and a write pulses (used for write-1-to-clear).", "",
+             ("AXI4-Lite, 32-bit registers, byte addresses. Modes: `r` read, `r_w` read/write, `wpulse` write "
+             "(one-clock pulse), `r_wpulse` read, and a write pulses (used for write-1-to-clear)."), "",
              "| address | name | mode | reset | description |", "|---|---|---|---|---|"]
     for obj, arr in _items(reg_list):
         if arr is None:
@@ -81,8 +81,8 @@ def vhdl_package(reg_list) -> str:
     """Addresses, field positions and reset values as VHDL constants (hdl-registers' own VHDL needs a
     register-file library from hdl-modules that is not on PyPI, so this package is ours)."""
     lines = [f"-- {HEADER}", "library ieee;", "use ieee.std_logic_1164.all;", "use ieee.numeric_std.all;", "",
-             "package bt_regs_pkg is", "  constant BT_REG_COUNT_C : natural := "
-             f"{max((o.base_index + o.length) if isinstance(o, RegisterArray) else o.index + 1 for o in reg_list.register_objects)};"]
+             "package bt_regs_pkg is", ("  constant BT_REG_COUNT_C : natural := "
+             f"{max((o.base_index + o.length) if isinstance(o, RegisterArray) else o.index + 1 for o in reg_list.register_objects)};")]
     for obj, arr in _items(reg_list):
         n = obj.name.upper()
         if arr is None:
@@ -109,6 +109,8 @@ def outputs(reg_list, vhdl_dir: Path, c_dir: Path) -> dict[Path, str]:
         # (the hash covers the source path), so identical sources would not give identical files
         text = "\n".join(ln for ln in c.read_text().splitlines()
                          if not ln.startswith(("// Generated ", "// Register hash ")))
+        # self-contained: the register structs use uint32_t
+        text = text.replace("#define BT_REGS_REGS_H\n", "#define BT_REGS_REGS_H\n\n#include <stdint.h>\n", 1)
         files[c_dir / "bt_regs.h"] = f"// {HEADER}\n" + text + "\n"
     files[vhdl_dir / "bt_regs_pkg.vhd"] = vhdl_package(reg_list)
     files[ROOT / "host/blobtrack/regs.py"] = python_module(reg_list)

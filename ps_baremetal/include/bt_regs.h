@@ -7,6 +7,8 @@
 #ifndef BT_REGS_REGS_H
 #define BT_REGS_REGS_H
 
+#include <stdint.h>
+
 
 // Number of registers within this register list.
 #define BT_REGS_NUM_REGS (55u)

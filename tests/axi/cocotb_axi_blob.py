@@ -7,14 +7,13 @@ import random
 
 import cocotb
 import numpy as np
+from blobtrack import regs
+from blobtrack.images import adversarial, salt_pepper
+from blobtrack.model import RAW_FEATURES, Config, region_key, run_frame
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, RisingEdge
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 from cocotbext.axi.constants import AxiResp
-
-from blobtrack import regs
-from blobtrack.images import adversarial, salt_pepper
-from blobtrack.model import RAW_FEATURES, Config, region_key, run_frame
 
 MAX_W = int(os.environ["BT_MAX_W"])
 MAX_H = int(os.environ["BT_MAX_H"])

@@ -3,7 +3,6 @@
 import os
 from pathlib import Path
 
-
 from blobtrack.rtl.ghdl import ROOT, RTL_FILES
 
 SOURCES = [ROOT / f for f in RTL_FILES] + [ROOT / "pl/rtl/axi/bt_regs_pkg.vhd", ROOT / "pl/rtl/axi/bt_axi_blob.vhd"]

@@ -6,11 +6,11 @@ import sys
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
-
 from blobtrack.cli import main
 from blobtrack.images import write_pgm
 from blobtrack.model import Config, run_frame
+from click.testing import CliRunner
+
 from tests.conftest import assert_same_regions
 
 COMMANDS = [[], ["images"], ["images", "generate"], ["model"], ["model", "run"], ["rtl"], ["rtl", "run"], ["demo"]]
@@ -23,7 +23,7 @@ def test_every_command_has_help(cmd):
 
 
 def test_console_script_is_installed():
-    out = subprocess.run([sys.executable, "-m", "blobtrack.cli", "--version"], capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-m", "blobtrack.cli", "--version"], check=False, capture_output=True, text=True)
     assert out.returncode == 0 and "blobtrack" in out.stdout
 
 
@@ -70,7 +70,7 @@ def test_bad_input_gives_one_line_and_nonzero_exit(tmp_path, args, msg):
     write_pgm(tmp_path / "ok.pgm", np.zeros((2, 2), np.uint8))
     (tmp_path / "bad.pgm").write_text("hello")
     args = [str(tmp_path / "ok.pgm") if a == "IMG" else str(tmp_path / "bad.pgm") if a == "BAD" else a for a in args]
-    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", *args], capture_output=True, text=True,
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", *args], check=False, capture_output=True, text=True,
                          cwd=tmp_path)
     assert res.returncode != 0
     assert msg in res.stderr
@@ -78,7 +78,7 @@ def test_bad_input_gives_one_line_and_nonzero_exit(tmp_path, args, msg):
 
 
 def test_demo_prints_region_table_against_truth():
-    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "1"], capture_output=True,
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "1"], check=False, capture_output=True,
                          text=True)
     assert res.returncode == 0, res.stderr
     assert "truth_x" in res.stdout and "worst weighted-centre error" in res.stdout

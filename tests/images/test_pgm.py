@@ -1,8 +1,15 @@
 # SPDX-License-Identifier: MIT
 import numpy as np
 import pytest
-
-from blobtrack.images import ImageFormatError, generate, read_image, read_pgm, read_text, write_pgm, write_text
+from blobtrack.images import (
+    ImageFormatError,
+    generate,
+    read_image,
+    read_pgm,
+    read_text,
+    write_pgm,
+    write_text,
+)
 
 
 def test_pgm_round_trip(tmp_path):

@@ -2,7 +2,6 @@
 """Second, independent implementation for the cross-check: OpenCV labelling, features by np.bincount."""
 import cv2
 import numpy as np
-
 from blobtrack.model import RAW_FEATURES
 
 

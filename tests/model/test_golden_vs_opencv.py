@@ -2,9 +2,15 @@
 """The golden model against an independent OpenCV labelling, on every corpus class."""
 import numpy as np
 import pytest
-
-from blobtrack.images import ADVERSARIAL, adversarial, led_scene, random_objects, salt_pepper
+from blobtrack.images import (
+    ADVERSARIAL,
+    adversarial,
+    led_scene,
+    random_objects,
+    salt_pepper,
+)
 from blobtrack.model import raw_regions
+
 from tests.conftest import assert_same_regions
 from tests.model.opencv_reference import opencv_regions
 

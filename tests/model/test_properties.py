@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: MIT
 """Property tests: translation, splitting and merging laws of the raw features."""
 import numpy as np
+from blobtrack.model import raw_regions
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from blobtrack.model import raw_regions
 from tests.conftest import multiset
 
 images = arrays(np.uint8, st.tuples(st.integers(1, 12), st.integers(1, 14)),

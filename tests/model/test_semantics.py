@@ -2,7 +2,6 @@
 """Hand-checked semantics of docs/semantics.md, each with values worked out by hand."""
 import numpy as np
 import pytest
-
 from blobtrack.model import Config, connectivity_mask, derive, raw_regions, run_frame
 
 
@@ -66,8 +65,8 @@ def test_filter_count_and_roi():
     assert [r["count"] for r in res.regions] == [4]
 
 
-@pytest.mark.parametrize("kwargs", [dict(threshold=256), dict(threshold=-1), dict(weight="x"),
-                                    dict(min_count=5, max_count=4), dict(roi=(3, 0, 2, 0)), dict(roi=(-1, 0, 2, 2))])
+@pytest.mark.parametrize("kwargs", [{"threshold": 256}, {"threshold": -1}, {"weight": "x"},
+                                    {"min_count": 5, "max_count": 4}, {"roi": (3, 0, 2, 0)}, {"roi": (-1, 0, 2, 2)}])
 def test_bad_config_is_rejected(kwargs):
     with pytest.raises(ValueError):
         Config(**kwargs)

@@ -4,7 +4,6 @@ import shutil
 import subprocess
 
 import pytest
-
 from blobtrack.rtl.ghdl import ROOT, RTL_FILES
 
 
@@ -18,13 +17,13 @@ def test_core_synthesizes_without_latches(tmp_path, generics):
         subprocess.run(["ghdl", "-a", "--std=08", f"--workdir={tmp_path}", str(ROOT / f)], check=True)
     gen = [f"-g{k}={v}" for k, v in generics.items()]
     res = subprocess.run(["ghdl", "--synth", "--std=08", f"--workdir={tmp_path}", *gen, "--out=verilog", "bt_core_top"],
-                         capture_output=True, text=True)
+                         check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr[-2000:]
     netlist = tmp_path / "core.v"
     netlist.write_text(res.stdout)
     assert "module bt_core_top" in res.stdout
     if shutil.which("yosys") is None:
         pytest.fail("yosys is not installed (make setup)")
-    chk = subprocess.run(["yosys", "-q", "-p", f"read_verilog {netlist}; hierarchy -top bt_core_top; proc; "
-                          "select -assert-none t:$dlatch t:$adlatch t:$dlatchsr"], capture_output=True, text=True)
+    chk = subprocess.run(["yosys", "-q", "-p", (f"read_verilog {netlist}; hierarchy -top bt_core_top; proc; "
+                          "select -assert-none t:$dlatch t:$adlatch t:$dlatchsr")], check=False, capture_output=True, text=True)
     assert chk.returncode == 0, chk.stdout[-2000:] + chk.stderr[-2000:]

@@ -53,7 +53,7 @@ def _run(tmp_path, collide: int) -> subprocess.CompletedProcess:
         subprocess.run(["ghdl", "-a", "--std=08", f"--workdir={tmp_path}", str(f)], check=True, cwd=tmp_path)
     subprocess.run(["ghdl", "-e", "--std=08", f"--workdir={tmp_path}", "tb_ram_tdp"], check=True, cwd=tmp_path)
     return subprocess.run(["ghdl", "-r", "--std=08", f"--workdir={tmp_path}", "tb_ram_tdp", f"-gCOLLIDE_G={collide}"],
-                          capture_output=True, text=True, cwd=tmp_path)
+                          check=False, capture_output=True, text=True, cwd=tmp_path)
 
 
 def test_legal_traffic_is_write_first_and_reads_across_ports(tmp_path):

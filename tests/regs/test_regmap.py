@@ -8,7 +8,7 @@ from blobtrack import regmap, regs
 
 
 def test_generated_files_are_not_stale():
-    res = subprocess.run([sys.executable, "-m", "blobtrack.regmap", "--check"], capture_output=True, text=True)
+    res = subprocess.run([sys.executable, "-m", "blobtrack.regmap", "--check"], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
 
 
@@ -28,14 +28,14 @@ def test_c_header_compiles_with_strict_warnings(tmp_path):
     src.write_text('#include <stdint.h>\n#include "bt_regs.h"\n'
                    "int main(void) { return (int)(BT_REGS_THRESHOLD_ADDR != 4u * 5u); }\n")
     res = subprocess.run(["gcc", "-std=c11", "-Wall", "-Wextra", "-Werror", f"-I{regmap.ROOT}/ps_baremetal/include",
-                          str(src), "-o", str(tmp_path / "t")], capture_output=True, text=True)
+                          str(src), "-o", str(tmp_path / "t")], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
-    assert subprocess.run([str(tmp_path / "t")]).returncode == 0
+    assert subprocess.run([str(tmp_path / "t")], check=False).returncode == 0
 
 
 def test_vhdl_package_is_accepted_by_ghdl(tmp_path):
     res = subprocess.run(["ghdl", "-a", "--std=08", f"--workdir={tmp_path}",
-                          str(regmap.ROOT / "pl/rtl/axi/bt_regs_pkg.vhd")], capture_output=True, text=True)
+                          str(regmap.ROOT / "pl/rtl/axi/bt_regs_pkg.vhd")], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     text = (regmap.ROOT / "pl/rtl/axi/bt_regs_pkg.vhd").read_text()
     assert 'BT_ID_RESET_C : std_logic_vector(31 downto 0) := x"424C4F42"' in text

@@ -2,9 +2,9 @@
 import collections
 
 import pytest
-
 from blobtrack.model import Config, run_frame
 from blobtrack.rtl import run_ghdl
+
 from tests.conftest import assert_same_regions
 
 

@@ -4,6 +4,7 @@
 from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config, connectivity_mask, foreground, run_frame
 from blobtrack.rtl import CameraTiming, run_ghdl
+
 from tests.conftest import assert_same_regions
 from tests.rtl.conftest import check_exact
 

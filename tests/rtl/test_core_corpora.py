@@ -1,12 +1,17 @@
 # SPDX-License-Identifier: MIT
 """Every corpus class through the GHDL simulation of the core, against the golden model."""
 import pytest
-
-from blobtrack.images import ADVERSARIAL, adversarial, led_scene, random_objects, salt_pepper
+from blobtrack.images import (
+    ADVERSARIAL,
+    adversarial,
+    led_scene,
+    random_objects,
+    salt_pepper,
+)
 from blobtrack.model import Config
 from blobtrack.rtl import CameraTiming
-from tests.rtl.conftest import check_exact
 
+from tests.rtl.conftest import check_exact
 
 TIGHT = CameraTiming(hblank=1, vblank=1)
 STALLS = CameraTiming(hblank=2, vblank=3, dv_delay=2, fv_pad=1, stall_prob=0.25, seed=7)

@@ -4,6 +4,7 @@ the read, as in the thesis) must be as exact as the default build, in RTL and as
 from blobtrack.images import ADVERSARIAL, adversarial, salt_pepper
 from blobtrack.model import Config
 from blobtrack.rtl import CameraTiming, CoreSize, run_verilator
+
 from tests.rtl.conftest import check_exact
 from tests.rtl.test_verilator_engine import exact
 

@@ -3,11 +3,10 @@
 from pathlib import Path
 
 import pytest
-
 from blobtrack.images import read_text, salt_pepper
 from blobtrack.model import Config
-from tests.rtl.conftest import check_exact
 
+from tests.rtl.conftest import check_exact
 
 HERE = Path(__file__).parent / "images"
 HAND_MADE = sorted(HERE.glob("*.txt"))

@@ -1,11 +1,10 @@
 # SPDX-License-Identifier: MIT
 """The basic filter in the core: count bounds and ROI, suppressed regions counted."""
 import pytest
-
 from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config
-from tests.rtl.conftest import check_exact
 
+from tests.rtl.conftest import check_exact
 
 
 @pytest.mark.parametrize("cfg", [

@@ -1,12 +1,11 @@
 # SPDX-License-Identifier: MIT
 """Overflow and malformed frames: a status flag, no hang, and the next frame exact."""
 import numpy as np
-
 from blobtrack.images import adversarial, salt_pepper
 from blobtrack.model import Config, run_frame
 from blobtrack.rtl import CameraTiming, CoreSize, run_ghdl
-from tests.conftest import assert_same_regions
 
+from tests.conftest import assert_same_regions
 
 CFG = Config(threshold=128)
 

@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: MIT
 """The Verilator engine runs the synthesized netlist: it must agree with the golden model and GHDL."""
 import pytest
-
 from blobtrack.images import ADVERSARIAL, adversarial, random_objects, salt_pepper
 from blobtrack.model import Config, run_frame
 from blobtrack.rtl import CameraTiming, CoreSize, run_ghdl, run_verilator
+
 from tests.conftest import assert_same_regions
 
 STALLS = CameraTiming(hblank=2, vblank=2, dv_delay=1, stall_prob=0.2, seed=5)

@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: MIT
 """The camera-clock FIFO with unrelated clocks, and the Bayer path against numpy (cocotb on GHDL)."""
 import pytest
-
 from blobtrack.rtl.ghdl import ROOT
 
 

@@ -2,8 +2,8 @@
 """Seeded image generators for the test corpora (see docs/corpora.md)."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import cv2
 import numpy as np

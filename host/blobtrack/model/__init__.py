@@ -4,5 +4,16 @@ from .derived import Derived, derive
 from .features import RAW_FEATURES, WEIGHT_MODES, region_key
 from .golden import Config, FrameResult, connectivity_mask, foreground, raw_regions, run_frame
 
-__all__ = ["RAW_FEATURES", "WEIGHT_MODES", "Config", "FrameResult", "Derived", "derive",
-           "connectivity_mask", "foreground", "raw_regions", "run_frame", "region_key"]
+__all__ = [
+           "RAW_FEATURES",
+           "WEIGHT_MODES",
+           "Config",
+           "Derived",
+           "FrameResult",
+           "connectivity_mask",
+           "derive",
+           "foreground",
+           "raw_regions",
+           "region_key",
+           "run_frame",
+]

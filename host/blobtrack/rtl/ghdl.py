@@ -15,24 +15,9 @@ import numpy as np
 from ..images import write_pgm
 from ..model import RAW_FEATURES, Config
 from ..model.golden import FrameResult
+from .files import RTL_FILES
 
 ROOT = Path(__file__).resolve().parents[3]
-RTL_FILES = [
-    "pl/rtl/core/bt_core_pkg.vhd",
-    "pl/rtl/common/bt_fifo.vhd",
-    "pl/rtl/common/bt_ram_sdp.vhd",
-    "pl/rtl/common/bt_ram_tdp.vhd",
-    "pl/rtl/core/bt_preproc.vhd",
-    "pl/rtl/core/bt_first_pass.vhd",
-    "pl/rtl/core/bt_calc_features.vhd",
-    "pl/rtl/core/bt_join_features.vhd",
-    "pl/rtl/core/bt_track_regions.vhd",
-    "pl/rtl/core/bt_linked_labels.vhd",
-    "pl/rtl/core/bt_merge_features.vhd",
-    "pl/rtl/core/bt_basic_filter.vhd",
-    "pl/rtl/core/bt_core.vhd",
-    "pl/rtl/core/bt_core_top.vhd",
-]
 SIM_FILES = ["pl/sim/bt_sim_pkg.vhd", "pl/sim/bt_tb_core.vhd"]
 FLAG_NAMES = ("pool_exhausted", "join_overflow", "too_large", "truncated", "line_length", "no_lines", "merged")
 
@@ -132,7 +117,7 @@ def compile_tb() -> Path:
 
 def _run(cmd: list[str], cwd: Path, timeout: float | None = None) -> subprocess.CompletedProcess:
     try:
-        res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+        res = subprocess.run(cmd, cwd=cwd, check=False, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         raise SimulationError(f"{cmd[0]} timed out after {timeout} s") from None
     if res.returncode != 0:
@@ -198,9 +183,9 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
             "ROI_X0": roi[0], "ROI_Y0": roi[1], "ROI_X1": min(roi[2], 65535), "ROI_Y1": min(roi[3], 65535),
             "HBLANK": timing.hblank, "VBLANK": timing.vblank, "DV_DELAY": timing.dv_delay,
             "DV_SKIP": int(timing.dv_skip), "FV_PAD": timing.fv_pad,
-            "STALL_PERMILLE": int(round(timing.stall_prob * 1000)), "SEED": max(1, timing.seed),
+            "STALL_PERMILLE": round(timing.stall_prob * 1000), "SEED": max(1, timing.seed),
             "CLK_PERIOD_NS": timing.clock_ns, "REPEAT": timing.repeat,
-            "CHECK_INV": int(check), "TIMEOUT": int(os.environ.get("BLOBTRACK_SIM_TIMEOUT", 4000000)),
+            "CHECK_INV": int(check), "TIMEOUT": int(os.environ.get("BLOBTRACK_SIM_TIMEOUT", "4000000")),
         }
         for group, on in (features or {}).items():  # cog, weighted, octagon, moments
             gen[f"FEAT_{group.upper()}"] = int(bool(on))

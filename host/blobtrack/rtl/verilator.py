@@ -81,7 +81,7 @@ def run_verilator(images: list[np.ndarray], cfg: Config, timing: CameraTiming = 
         args = [str(d / "frames.lst"), str(d / "out.txt"), cfg.threshold, int(cfg.weight == "offset"),
                 cfg.min_count, max_count, roi[0], roi[1], min(roi[2], 65535), min(roi[3], 65535), timing.hblank,
                 timing.vblank, timing.dv_delay, int(timing.dv_skip), timing.fv_pad,
-                int(round(timing.stall_prob * 1000)), max(1, timing.seed)]
+                round(timing.stall_prob * 1000), max(1, timing.seed)]
         _run([str(exe), *map(str, args)], d, timeout)
         out = d / "out.txt"
         if stats is not None:

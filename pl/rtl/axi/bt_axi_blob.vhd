@@ -78,7 +78,7 @@ architecture rtl of bt_axi_blob is
   signal f_din, f_dout : std_logic_vector(RES_W_C - 1 downto 0);
   signal f_level : unsigned(15 downto 0);
   -- AXI
-  signal aw_ok, w_ok, b_v, r_v : std_logic := '0';
+  signal b_v, r_v : std_logic := '0';
   signal b_resp, r_resp : std_logic_vector(1 downto 0) := "00";
   signal r_data : word_t := (others => '0');
   signal do_write, do_read : std_logic;

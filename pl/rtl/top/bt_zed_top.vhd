@@ -86,7 +86,7 @@ architecture rtl of bt_zed_top is
     port (I : in std_logic; O : out std_logic);
   end component;
 
-  signal fclk, clk, cam_clk, aresetn : std_logic;
+  signal clk, cam_clk, aresetn : std_logic;
   signal fclk_v, fclk_rst_v : std_logic_vector(3 downto 0);
   signal irq : std_logic_vector(19 downto 0) := (others => '0');
   signal araddr, awaddr : std_logic_vector(31 downto 0);

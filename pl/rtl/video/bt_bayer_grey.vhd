@@ -65,7 +65,7 @@ begin
     variable r, gs, b : natural range 0 to 510;
     variable acc : natural range 0 to 65535;
     variable res : std_logic_vector(23 downto 0);
-    variable x, yy, xl, yu : natural;
+    variable x, xl, yu : natural;
   begin
     if rising_edge(Clk) then
       o_fv <= In_Fv;

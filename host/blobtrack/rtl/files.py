@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+"""The VHDL sources of pl/rtl/ in analysis order, grouped by what builds them.
+
+`python -m blobtrack.rtl.files` prints every file, one per line (used by `make lint`).
+"""
+from __future__ import annotations
+
+# the labelling core (bt_core_top), as the engines and the core's synthesis read it
+RTL_FILES = [
+    "pl/rtl/core/bt_core_pkg.vhd",
+    "pl/rtl/common/bt_fifo.vhd",
+    "pl/rtl/common/bt_ram_sdp.vhd",
+    "pl/rtl/common/bt_ram_tdp.vhd",
+    "pl/rtl/core/bt_preproc.vhd",
+    "pl/rtl/core/bt_first_pass.vhd",
+    "pl/rtl/core/bt_calc_features.vhd",
+    "pl/rtl/core/bt_join_features.vhd",
+    "pl/rtl/core/bt_track_regions.vhd",
+    "pl/rtl/core/bt_linked_labels.vhd",
+    "pl/rtl/core/bt_merge_features.vhd",
+    "pl/rtl/core/bt_basic_filter.vhd",
+    "pl/rtl/core/bt_core.vhd",
+    "pl/rtl/core/bt_core_top.vhd",
+]
+# the AXI4-Lite wrapper on top of the core
+AXI_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/axi/bt_axi_blob.vhd"]
+# camera input: clock crossing, Bayer to grey, test pattern
+VIDEO_FILES = ["pl/rtl/video/bt_cdc_fifo.vhd", "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd"]
+# the ZedBoard top on top of all of them
+TOP_FILES = [*AXI_FILES, *VIDEO_FILES, "pl/rtl/top/bt_zed_top.vhd"]
+ALL_FILES = [*RTL_FILES, *TOP_FILES]
+
+if __name__ == "__main__":
+    print("\n".join(ALL_FILES))
