@@ -113,7 +113,7 @@ def model_run(images, threshold, weight, min_count, max_count, roi, json_out) ->
     from .model import run_frame
 
     cfg = make_config(threshold, weight, min_count, max_count, roi)
-    frames = [frame_record(path, run_frame(img, cfg)) for path, img in load_images(images)]
+    frames = [frame_record(path, run_frame(img, cfg), i) for i, (path, img) in enumerate(load_images(images))]
     emit(frames, json_out)
 
 
@@ -156,7 +156,7 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
         results = runner([img for _, img in loaded], cfg, timing)
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None
-    frames = [frame_record(path, res) for (path, _), res in zip(loaded, results)]
+    frames = [frame_record(path, res, i) for i, ((path, _), res) in enumerate(zip(loaded, results))]
     emit(frames, json_out)
 
 

@@ -10,9 +10,10 @@ import click
 from .model.features import RAW_FEATURES
 
 
-def frame_record(path: str, result) -> dict:
-    """One entry of ``frames``: image, size, threshold, status and regions."""
+def frame_record(path: str, result, index: int = 0) -> dict:
+    """One entry of ``frames``: its index, image, size, threshold, per-frame status and regions."""
     return {
+        "frame": index,
         "image": str(path),
         "width": result.width,
         "height": result.height,

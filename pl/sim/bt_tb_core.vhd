@@ -96,7 +96,7 @@ begin
                  DS_RD_REG_G => DS_RD_REG /= 0, FEAT_COG_G => FEAT_COG /= 0, FEAT_WEIGHTED_G => FEAT_WEIGHTED /= 0,
                  FEAT_OCTAGON_G => FEAT_OCTAGON /= 0, FEAT_MOMENTS_G => FEAT_MOMENTS /= 0)
     port map (Clk => clk, Rst => rst, In_FrameValid => fv, In_LineValid => lv, In_DataValid => dv,
-              In_Data => data, In_Keep => keep, Cfg_Enable => '1', Cfg_Threshold => to_unsigned(THRESHOLD, 8),
+              In_Data => data, In_Keep => keep, In_Cycle => to_unsigned(cycle, 32), Cfg_Enable => '1', Cfg_Threshold => to_unsigned(THRESHOLD, 8),
               Cfg_WeightOffs => offs,
               Cfg_MinCount => to_unsigned(MIN_COUNT, 32), Cfg_MaxCount => to_unsigned(MAX_COUNT, 32),
               Cfg_RoiX0 => to_unsigned(ROI_X0, 16), Cfg_RoiY0 => to_unsigned(ROI_Y0, 16),
@@ -377,7 +377,11 @@ begin
                  & " " & integer'image(to_integer(unsigned(flags_v))) & " " & integer'image(to_integer(o_status.max_join))
                  & " " & integer'image(to_integer(o_status.max_fin)) & " " & integer'image(to_integer(o_status.max_rr))
                  & " " & integer'image(to_integer(o_status.max_labels)) & " "
-                 & integer'image(end_cycle(slot) - start_cycle(slot)));
+                 & integer'image(end_cycle(slot) - start_cycle(slot))
+                 & " " & integer'image(to_integer(o_status.info.width))
+                 & " " & integer'image(to_integer(o_status.info.height))
+                 & " " & integer'image(to_integer(o_status.info.cyc_start))
+                 & " " & integer'image(to_integer(o_status.info.cyc_last)) & " " & integer'image(cycle));
         writeline(f, l);
         k := k + 1;
         done_count <= k;

@@ -46,6 +46,7 @@ static void apply_config(bt_vsim *s) {
 // One clock: outputs are sampled after the rising edge, inputs set before it.
 static void tick(bt_vsim *s) {
     Vbt_core *m = s->m.get();
+    m->In_Cycle = (uint32_t)s->cycle;
     m->Clk = 0;
     m->eval();
     m->Clk = 1;
@@ -81,6 +82,14 @@ static void tick(bt_vsim *s) {
         d.max_fin = m->Out_Status_max_fin;
         d.max_rr = m->Out_Status_max_rr;
         d.max_labels = m->Out_Status_max_labels;
+        // the 96-bit info record as GHDL flattens it: first field in the least significant bits
+        const uint32_t *iw = m->Out_Status_info.data();
+        d.width = iw[0] & 0xFFFFu;
+        d.height = iw[0] >> 16;
+        d.cyc_start = iw[1];
+        d.cyc_last = iw[2];
+        // counted like the GHDL testbench, which drives bt_core without bt_core_top's input register
+        d.cyc_done = (uint32_t)(s->cycle - kInputRegs);
         if (d.frame < (int)s->info.size()) {
             d.done_latency = (int64_t)s->cycle - s->info[d.frame].last_beat - kInputRegs;
             d.frame_clocks = s->info[d.frame].end - s->info[d.frame].start;

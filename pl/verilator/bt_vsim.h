@@ -40,6 +40,9 @@ typedef struct {
     uint32_t regions, dropped, flags, max_join, max_fin, max_rr, max_labels;
     int64_t done_latency;  /* clocks from the frame's last data beat to its frame-done strobe */
     int64_t frame_clocks;
+    uint32_t width, height;          /* what the core saw of the frame */
+    uint32_t cyc_start, cyc_last;    /* the core's time stamps (In_Cycle = the model's clock count) */
+    uint32_t cyc_done;               /* the clock count at the frame-done strobe */
 } bt_vsim_done;
 
 bt_vsim *bt_vsim_new(void);

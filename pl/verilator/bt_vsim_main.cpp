@@ -88,8 +88,9 @@ int main(int argc, char **argv) {
     }
     for (int i = 0; i < bt_vsim_done_count(s); i++) {
         const bt_vsim_done *d = bt_vsim_done_at(s, i);
-        std::fprintf(out, "D %d %" PRId64 " %u %u %u %u %u %u %u %" PRId64 "\n", d->frame, d->done_latency, d->regions,
-                     d->dropped, d->flags, d->max_join, d->max_fin, d->max_rr, d->max_labels, d->frame_clocks);
+        std::fprintf(out, "D %d %" PRId64 " %u %u %u %u %u %u %u %" PRId64 " %u %u %u %u %u\n", d->frame, d->done_latency,
+                     d->regions, d->dropped, d->flags, d->max_join, d->max_fin, d->max_rr, d->max_labels,
+                     d->frame_clocks, d->width, d->height, d->cyc_start, d->cyc_last, d->cyc_done);
     }
     std::fprintf(out, "T %" PRIu64 " %.6f\n", bt_vsim_clocks(s) - c0, secs);
     std::fclose(out);

@@ -14,6 +14,19 @@ RAW_FEATURES: tuple[str, ...] = (
 
 WEIGHT_MODES: tuple[str, ...] = ("value", "offset")
 
+#: A frame's own status flags, in the bit order of the frame record's flags word (docs/semantics.md).
+FLAG_NAMES: tuple[str, ...] = (
+    "pool_exhausted", "join_overflow", "too_large", "truncated", "line_length", "no_lines", "merged",
+)
+
+#: The per-frame record: every engine's frame status has these keys (docs/semantics.md). The golden
+#: model has no queues and no clock, so its occupancy and cycle fields are None.
+FRAME_FIELDS: tuple[str, ...] = (
+    "width", "height", "regions", "dropped_by_filter", "fifo_dropped", *FLAG_NAMES,
+    "max_labels", "max_join_queue", "max_finished_queue", "max_round_robin",
+    "cycle_start", "cycle_last_pixel", "cycle_done",
+)
+
 
 def region_key(region: dict) -> tuple[int, ...]:
     """Tuple of all raw features: regions compare as multisets of these keys."""

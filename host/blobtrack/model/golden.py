@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from .features import RAW_FEATURES, WEIGHT_MODES
+from .features import FLAG_NAMES, FRAME_FIELDS, RAW_FEATURES, WEIGHT_MODES
 
 _EIGHT = np.ones((3, 3), dtype=bool)
 
@@ -52,7 +52,11 @@ class FrameResult:
 
     @property
     def status(self) -> dict:
-        return {"regions": len(self.regions), "dropped_by_filter": self.dropped}
+        """The per-frame record (FRAME_FIELDS): a well-formed frame, no queues, no clock."""
+        st: dict = dict.fromkeys(FRAME_FIELDS)
+        st.update({"width": self.width, "height": self.height, "regions": len(self.regions),
+                   "dropped_by_filter": self.dropped, "fifo_dropped": 0, **dict.fromkeys(FLAG_NAMES, False)})
+        return st
 
 
 def foreground(image: np.ndarray, threshold: int) -> np.ndarray:

@@ -13,13 +13,12 @@ from pathlib import Path
 import numpy as np
 
 from ..images import write_pgm
-from ..model import RAW_FEATURES, Config
+from ..model import FLAG_NAMES, RAW_FEATURES, Config
 from ..model.golden import FrameResult
 from .files import RTL_FILES
 
 ROOT = Path(__file__).resolve().parents[3]
 SIM_FILES = ["pl/sim/bt_sim_pkg.vhd", "pl/sim/bt_tb_core.vhd"]
-FLAG_NAMES = ("pool_exhausted", "join_overflow", "too_large", "truncated", "line_length", "no_lines", "merged")
 
 
 class SimulationError(RuntimeError):
@@ -219,8 +218,10 @@ def _parse(path: Path, images, cfg: Config, size: CoreSize) -> list[RtlFrame]:
             else:
                 frames[k].dropped += 1
         elif kind == "D":
-            lat, regions, dropped, flags, mj, mf, mr, ml, dur = map(int, parts[2:11])
-            st = {"regions": regions, "dropped_by_filter": dropped,
+            lat, regions, dropped, flags, mj, mf, mr, ml, dur, width, height, c0, c1, c2 = map(int, parts[2:16])
+            st = {"width": width, "height": height, "regions": regions, "dropped_by_filter": dropped,
+                  "fifo_dropped": 0,  # the core has no result FIFO: nothing is lost after it
+                  "cycle_start": c0, "cycle_last_pixel": c1, "cycle_done": c2,
                   "overflow": bool(flags & 0b11),
                   **{name: bool(flags >> i & 1) for i, name in enumerate(FLAG_NAMES)},
                   "max_join_queue": mj, "max_finished_queue": mf, "max_round_robin": mr, "max_labels": ml,

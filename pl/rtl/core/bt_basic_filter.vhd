@@ -20,6 +20,7 @@ entity bt_basic_filter is
     In_Feat      : in  feat_t;
     Frame_Cfg    : in  filter_cfg_t;   -- configuration of the frame being output
     Frame_Flags  : in  frame_flags_t;  -- its status flags (valid at its frame-done)
+    Frame_Info   : in  frame_info_t;   -- its size and time stamps (valid at its frame-done)
     Frame_Pop    : out std_logic;      -- the frame is done: take the next frame's entries
     Lvl_Join     : in  unsigned(15 downto 0);
     Lvl_Fin      : in  unsigned(15 downto 0);
@@ -73,6 +74,7 @@ begin
         o_status.regions    <= p;
         o_status.dropped    <= d;
         o_status.flags      <= Frame_Flags;
+        o_status.info       <= Frame_Info;
         o_status.max_join   <= umax16(mj, Lvl_Join);
         o_status.max_fin    <= umax16(mf, Lvl_Fin);
         o_status.max_rr     <= umax16(mr, Lvl_Rr);

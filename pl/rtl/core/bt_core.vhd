@@ -40,6 +40,7 @@ entity bt_core is
     In_DataValid   : in  std_logic;
     In_Data        : in  std_logic_vector(23 downto 0);  -- pixel x = 3g + i in bits 8i+7..8i
     In_Keep        : in  std_logic_vector(2 downto 0);   -- real pixels of the beat (last beat of a line)
+    In_Cycle       : in  unsigned(31 downto 0);          -- clock counter for the frames' time stamps
     Cfg_Enable     : in  std_logic;
     Cfg_Threshold  : in  unsigned(7 downto 0);
     Cfg_WeightOffs : in  std_logic;                      -- '1': w = I - threshold, '0': w = I
@@ -95,6 +96,9 @@ architecture rtl of bt_core is
   signal cfg_push, cfg_full, cfg_valid, st_push, st_full, st_valid, frame_pop : std_logic;
   signal cfg_din, cfg_dout : std_logic_vector(127 downto 0);
   signal st_din, st_dout : std_logic_vector(6 downto 0);
+  signal info1, head_info : frame_info_t;
+  signal info_push, info_full : std_logic;
+  signal info_din, info_dout : std_logic_vector(95 downto 0);
   signal head_cfg, cfg_in : filter_cfg_t;
   signal head_flags : frame_flags_t;
   signal fq_head : label_t;
@@ -108,8 +112,9 @@ begin
     port map (Clk => Clk, Rst => Rst, In_FrameValid => In_FrameValid, In_LineValid => In_LineValid,
               In_DataValid => In_DataValid, In_Data => In_Data, In_Keep => In_Keep,
               Cfg_Enable => Cfg_Enable, Cfg_Threshold => Cfg_Threshold, Cfg_WeightOffs => Cfg_WeightOffs,
-              Out_FrameStart => frame_start, In_Track => track, Lc_RdEn => lc_rden, Lc_RdAddr => lc_rdaddr,
-              Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Out_Slot => slot1);
+              In_Cycle => In_Cycle, Out_FrameStart => frame_start, In_Track => track, Lc_RdEn => lc_rden,
+              Lc_RdAddr => lc_rdaddr, Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Out_Slot => slot1,
+              Out_Info => info1);
 
   u_first_pass : entity work.bt_first_pass
     generic map (MAX_W_G => MAX_W_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G)
@@ -184,18 +189,29 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Push => st_push, In_Data => st_din, In_Full => st_full,
               Out_Valid => st_valid, Out_Data => st_dout, Out_Pop => frame_pop, Level => open);
 
+  -- what the pre-processing saw of each tracked frame (same frames as the status queue, pushed earlier)
+  info_push <= slot1.fend and slot1.tracked;
+  info_din  <= info_pack(info1);
+
+  u_info_queue : entity work.bt_fifo
+    generic map (WIDTH_G => 96, DEPTH_G => FRAMES_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => info_push, In_Data => info_din, In_Full => info_full,
+              Out_Valid => open, Out_Data => info_dout, Out_Pop => frame_pop, Level => open);
+
   head_cfg   <= cfg_unpack(cfg_dout);
+  head_info  <= info_unpack(info_dout);
   head_flags <= flags_unpack(st_dout);
   fq_head    <= resize(unsigned(fq_dout), 16);
   fq_din     <= std_logic_vector(fq_label_in(LW_C - 1 downto 0));
 
   u_filter : entity work.bt_basic_filter
     port map (Clk => Clk, Rst => Rst, In_Region => m_region, In_Frame => m_frame, In_Feat => m_feat,
-              Frame_Cfg => head_cfg, Frame_Flags => head_flags, Frame_Pop => frame_pop,
+              Frame_Cfg => head_cfg, Frame_Flags => head_flags, Frame_Info => head_info,
+              Frame_Pop => frame_pop,
               Lvl_Join => jq_level, Lvl_Fin => fq_level, Lvl_Rr => rr_level, Lvl_Labels => pool_inuse,
               Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
               Out_FrameDone => Out_FrameDone, Out_Status => Out_Status);
 
   Dbg_Slot      <= slot2;
-  Dbg_QueueFull <= (fq_full and fq_push) or (st_full and st_push);
+  Dbg_QueueFull <= (fq_full and fq_push) or (st_full and st_push) or (info_full and info_push);
 end architecture;

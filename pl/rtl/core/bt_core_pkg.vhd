@@ -132,8 +132,20 @@ package bt_core_pkg is
   end record;
 
 
+  -- what the pre-processing saw of a frame, reported with its frame-done strobe
+  type frame_info_t is record
+    width     : unsigned(15 downto 0);  -- pixels of its first line (saturating)
+    height    : unsigned(15 downto 0);  -- lines (saturating)
+    cyc_start : unsigned(31 downto 0);  -- In_Cycle when frame valid rose
+    cyc_last  : unsigned(31 downto 0);  -- In_Cycle of its last data beat (frame start when it had none)
+  end record;
+  constant FRAME_INFO_NONE_C : frame_info_t := (others => (others => '0'));
+  function info_pack(a : frame_info_t) return std_logic_vector;
+  function info_unpack(v : std_logic_vector(95 downto 0)) return frame_info_t;
+
   -- what the core reports with each frame-done strobe
   type frame_status_t is record
+    info       : frame_info_t;
     regions    : unsigned(31 downto 0);  -- regions that passed the filter
     dropped    : unsigned(31 downto 0);  -- regions the filter suppressed
     flags      : frame_flags_t;
@@ -394,6 +406,18 @@ package body bt_core_pkg is
   begin
     return (pool_exhausted => v(0), join_overflow => v(1), too_large => v(2), truncated => v(3),
             line_length => v(4), no_lines => v(5), merged => v(6));
+  end function;
+
+  function info_pack(a : frame_info_t) return std_logic_vector is
+  begin
+    return std_logic_vector(a.width) & std_logic_vector(a.height) & std_logic_vector(a.cyc_start)
+           & std_logic_vector(a.cyc_last);
+  end function;
+
+  function info_unpack(v : std_logic_vector(95 downto 0)) return frame_info_t is
+  begin
+    return (width => unsigned(v(95 downto 80)), height => unsigned(v(79 downto 64)),
+            cyc_start => unsigned(v(63 downto 32)), cyc_last => unsigned(v(31 downto 0)));
   end function;
 
   function cfg_pack(c : filter_cfg_t) return std_logic_vector is

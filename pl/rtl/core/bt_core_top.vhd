@@ -31,6 +31,7 @@ entity bt_core_top is
     In_DataValid   : in  std_logic;
     In_Data        : in  std_logic_vector(23 downto 0);
     In_Keep        : in  std_logic_vector(2 downto 0);
+    In_Cycle       : in  unsigned(31 downto 0);
     Cfg_Enable     : in  std_logic;
     Cfg_Threshold  : in  unsigned(7 downto 0);
     Cfg_WeightOffs : in  std_logic;
@@ -55,6 +56,7 @@ architecture rtl of bt_core_top is
   signal in_datavalid_r : std_logic := '0';
   signal in_data_r : std_logic_vector(23 downto 0) := (others => '0');
   signal in_keep_r : std_logic_vector(2 downto 0) := "111";
+  signal in_cycle_r : unsigned(31 downto 0) := (others => '0');
   signal cfg_enable_r : std_logic := '0';
   signal cfg_threshold_r : unsigned(7 downto 0) := (others => '0');
   signal cfg_weightoffs_r : std_logic := '0';
@@ -74,6 +76,7 @@ begin
       in_datavalid_r <= In_DataValid;
       in_data_r <= In_Data;
       in_keep_r <= In_Keep;
+      in_cycle_r <= In_Cycle;
       cfg_enable_r <= Cfg_Enable;
       cfg_threshold_r <= Cfg_Threshold;
       cfg_weightoffs_r <= Cfg_WeightOffs;
@@ -91,7 +94,8 @@ begin
                  FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
                  FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G)
     port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,
-              In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, Cfg_Enable => cfg_enable_r,
+              In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, In_Cycle => in_cycle_r,
+              Cfg_Enable => cfg_enable_r,
               Cfg_Threshold => cfg_threshold_r, Cfg_WeightOffs => cfg_weightoffs_r, Cfg_MinCount => cfg_mincount_r,
               Cfg_MaxCount => cfg_maxcount_r, Cfg_RoiX0 => cfg_roix0_r, Cfg_RoiY0 => cfg_roiy0_r, Cfg_RoiX1 => cfg_roix1_r,
               Cfg_RoiY1 => cfg_roiy1_r, Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,

@@ -32,6 +32,8 @@ entity bt_preproc is
     Cfg_Enable     : in  std_logic;
     Cfg_Threshold  : in  unsigned(7 downto 0);
     Cfg_WeightOffs : in  std_logic;
+    -- clock counter, for the frame's time stamps
+    In_Cycle       : in  unsigned(31 downto 0);
     -- frame start pulse; In_Track says whether the frame can be tracked (status queue has room)
     Out_FrameStart : out std_logic;
     In_Track       : in  std_logic;
@@ -40,7 +42,8 @@ entity bt_preproc is
     Lc_RdAddr      : out natural range 0 to (MAX_W_G + 2) / 3 - 1;
     Lc_Preload     : out std_logic;  -- registered: the data now on the RAM is group 0 of the row above
     Lc_NextValid   : out std_logic;  -- registered: the data belongs to group g+1 of the row above
-    Out_Slot       : out slot_t
+    Out_Slot       : out slot_t;
+    Out_Info       : out frame_info_t   -- with a frame-end slot: what was seen of the frame
   );
 end entity;
 
@@ -72,6 +75,9 @@ architecture rtl of bt_preproc is
     left_f         : std_logic;
     flags          : frame_flags_t;
     slot           : slot_t;
+    info           : frame_info_t;
+    cyc_start      : unsigned(31 downto 0);
+    cyc_last       : unsigned(31 downto 0);
     lc_preload     : std_logic;
     lc_next_valid  : std_logic;
   end record;
@@ -81,7 +87,8 @@ architecture rtl of bt_preproc is
     in_frame => '0', tracked => '0', merged_pending => '0', thr => (others => '0'), offs => '0',
     row => 0, row_open => '0', row_ok => '0', g_cnt => 0, px_cnt => 0, ref_len => 0, have_ref => '0',
     prev_len => 0, held => '0', held_f => "000", held_w => (others => (others => '0')), held_g => 0,
-    left_f => '0', flags => FLAGS_NONE_C, slot => SLOT_NONE_C, lc_preload => '0', lc_next_valid => '0');
+    left_f => '0', flags => FLAGS_NONE_C, slot => SLOT_NONE_C, info => FRAME_INFO_NONE_C,
+    cyc_start => (others => '0'), cyc_last => (others => '0'), lc_preload => '0', lc_next_valid => '0');
 
   signal r, rin : reg_t := REG_INIT_C;
   signal start_i : std_logic;
@@ -137,6 +144,8 @@ begin
       v.prev_len := 0;
       v.flags    := FLAGS_NONE_C;
       v.flags.merged := r.merged_pending or not In_Track;
+      v.cyc_start := In_Cycle;
+      v.cyc_last  := In_Cycle;
       if In_Track = '1' then
         v.merged_pending := '0';
       end if;
@@ -204,6 +213,7 @@ begin
     end if;
 
     if beat = '1' then
+      v.cyc_last := In_Cycle;
       -- threshold, keep and the maximum width
       nkeep := 0;
       for i in 0 to 2 loop
@@ -272,6 +282,15 @@ begin
     if s.fend = '1' then
       s.tracked := r.tracked;
       s.flags   := v.flags;
+      -- the first line's length and the number of lines (both counted past the maximum size)
+      -- (a line cut by the end of the frame has its line end in this clock, so it is counted)
+      v.info.width  := (others => '0');
+      if v.have_ref = '1' then
+        v.info.width := to_unsigned(v.ref_len, 16);
+      end if;
+      v.info.height := to_unsigned(v.row, 16);
+      v.info.cyc_start := v.cyc_start;
+      v.info.cyc_last  := v.cyc_last;
     end if;
     v.slot := s;
 
@@ -296,4 +315,5 @@ begin
   Lc_Preload     <= r.lc_preload;
   Lc_NextValid   <= r.lc_next_valid;
   Out_Slot       <= r.slot;
+  Out_Info       <= r.info;
 end architecture;
