@@ -47,6 +47,7 @@ def python_module(reg_list) -> str:
     for obj, arr in _items(reg_list):
         if arr is not None:
             lines += [f"{obj.name.upper()}_BASE = {4 * obj.base_index}", f"{obj.name.upper()}_LENGTH = {obj.length}"]
+    lines += [f"{c.name.upper()} = {c.value}" for c in reg_list.constants]
     lines += ["", "", "def address(name: str) -> int:", "    return REGISTERS[name]['address']", "",
               "", "def field(value: int, register: str, name: str) -> int:",
               "    base, width = REGISTERS[register]['fields'][name]",
@@ -66,6 +67,11 @@ def markdown(reg_list) -> str:
         else:
             lines.append(f"| 0x{4 * obj.base_index:03X}..0x{4 * (obj.base_index + obj.length) - 4:03X} | "
                          f"`{obj.name}[{obj.length}]` | r | - | {obj.description} |")
+    if reg_list.constants:
+        lines += ["", "## Constants", "", ("Word indices and values of the result window (`result[]`); the C header has them as "
+                  "`BT_REGS_<NAME>`, Python as `blobtrack.regs.<NAME>`."), "", "| name | value | description |",
+                  "|---|---|---|"]
+        lines += [f"| `{c.name}` | {c.value} | {c.description} |" for c in reg_list.constants]
     lines += ["", "## Fields", ""]
     for obj, arr in _items(reg_list):
         if arr is None and obj.fields:
@@ -95,6 +101,7 @@ def vhdl_package(reg_list) -> str:
         else:
             lines.append(f"  constant BT_{n}_BASE_ADDR_C : natural := {4 * obj.base_index};")
             lines.append(f"  constant BT_{n}_LENGTH_C : natural := {obj.length};")
+    lines += [f"  constant BT_{c.name.upper()}_C : natural := {c.value};" for c in reg_list.constants]
     lines += ["end package;", ""]
     return "\n".join(lines)
 

@@ -9,9 +9,55 @@
 
 #include <stdint.h>
 
+// Value of register constant 'result_kind_none'.
+#define BT_REGS_RESULT_KIND_NONE (0)
+// Value of register constant 'result_kind_region'.
+#define BT_REGS_RESULT_KIND_REGION (1)
+// Value of register constant 'result_kind_frame'.
+#define BT_REGS_RESULT_KIND_FRAME (2)
+// Value of register constant 'region_cycle_word'.
+#define BT_REGS_REGION_CYCLE_WORD (34)
+// Value of register constant 'region_frame_word'.
+#define BT_REGS_REGION_FRAME_WORD (35)
+// Value of register constant 'record_frame_word'.
+#define BT_REGS_RECORD_FRAME_WORD (0)
+// Value of register constant 'record_flags_word'.
+#define BT_REGS_RECORD_FLAGS_WORD (1)
+// Value of register constant 'record_size_word'.
+#define BT_REGS_RECORD_SIZE_WORD (2)
+// Value of register constant 'record_regions_word'.
+#define BT_REGS_RECORD_REGIONS_WORD (3)
+// Value of register constant 'record_suppressed_word'.
+#define BT_REGS_RECORD_SUPPRESSED_WORD (4)
+// Value of register constant 'record_fifo_dropped_word'.
+#define BT_REGS_RECORD_FIFO_DROPPED_WORD (5)
+// Value of register constant 'record_peak_labels_join_word'.
+#define BT_REGS_RECORD_PEAK_LABELS_JOIN_WORD (6)
+// Value of register constant 'record_peak_fin_rr_word'.
+#define BT_REGS_RECORD_PEAK_FIN_RR_WORD (7)
+// Value of register constant 'record_cycle_start_word'.
+#define BT_REGS_RECORD_CYCLE_START_WORD (8)
+// Value of register constant 'record_cycle_last_word'.
+#define BT_REGS_RECORD_CYCLE_LAST_WORD (9)
+// Value of register constant 'record_cycle_done_word'.
+#define BT_REGS_RECORD_CYCLE_DONE_WORD (10)
+// Value of register constant 'record_flag_pool_exhausted_bit'.
+#define BT_REGS_RECORD_FLAG_POOL_EXHAUSTED_BIT (0)
+// Value of register constant 'record_flag_join_overflow_bit'.
+#define BT_REGS_RECORD_FLAG_JOIN_OVERFLOW_BIT (1)
+// Value of register constant 'record_flag_too_large_bit'.
+#define BT_REGS_RECORD_FLAG_TOO_LARGE_BIT (2)
+// Value of register constant 'record_flag_truncated_bit'.
+#define BT_REGS_RECORD_FLAG_TRUNCATED_BIT (3)
+// Value of register constant 'record_flag_line_length_bit'.
+#define BT_REGS_RECORD_FLAG_LINE_LENGTH_BIT (4)
+// Value of register constant 'record_flag_no_lines_bit'.
+#define BT_REGS_RECORD_FLAG_NO_LINES_BIT (5)
+// Value of register constant 'record_flag_merged_bit'.
+#define BT_REGS_RECORD_FLAG_MERGED_BIT (6)
 
 // Number of registers within this register list.
-#define BT_REGS_NUM_REGS (55u)
+#define BT_REGS_NUM_REGS (59u)
 
 // Type for the 'result' register array.
 typedef struct bt_regs_result_t
@@ -61,6 +107,14 @@ typedef struct bt_regs_regs_t
   uint32_t last_frame_regions;
   // Mode "Read".
   uint32_t fifo_dropped;
+  // Mode "Read, Write".
+  uint32_t camera_format;
+  // Mode "Read".
+  uint32_t cam_fifo_lost;
+  // Mode "Read".
+  uint32_t records_lost;
+  // Mode "Read".
+  uint32_t result_kind;
   bt_regs_result_t result[36];
 } bt_regs_regs_t;
 
@@ -239,9 +293,25 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_STATUS_NO_LINES_SHIFT (8u)
 #define BT_REGS_STATUS_NO_LINES_MASK (0b1u << 8u)
 #define BT_REGS_STATUS_NO_LINES_MASK_INVERSE (~BT_REGS_STATUS_NO_LINES_MASK)
+// Attributes for the 'merged' field in the 'status' register.
+#define BT_REGS_STATUS_MERGED_SHIFT (9u)
+#define BT_REGS_STATUS_MERGED_MASK (0b1u << 9u)
+#define BT_REGS_STATUS_MERGED_MASK_INVERSE (~BT_REGS_STATUS_MERGED_MASK)
+// Attributes for the 'record_lost' field in the 'status' register.
+#define BT_REGS_STATUS_RECORD_LOST_SHIFT (10u)
+#define BT_REGS_STATUS_RECORD_LOST_MASK (0b1u << 10u)
+#define BT_REGS_STATUS_RECORD_LOST_MASK_INVERSE (~BT_REGS_STATUS_RECORD_LOST_MASK)
+// Attributes for the 'cam_overflow' field in the 'status' register.
+#define BT_REGS_STATUS_CAM_OVERFLOW_SHIFT (11u)
+#define BT_REGS_STATUS_CAM_OVERFLOW_MASK (0b1u << 11u)
+#define BT_REGS_STATUS_CAM_OVERFLOW_MASK_INVERSE (~BT_REGS_STATUS_CAM_OVERFLOW_MASK)
+// Attributes for the 'reserved' field in the 'status' register.
+#define BT_REGS_STATUS_RESERVED_SHIFT (12u)
+#define BT_REGS_STATUS_RESERVED_MASK (0b1111u << 12u)
+#define BT_REGS_STATUS_RESERVED_MASK_INVERSE (~BT_REGS_STATUS_RESERVED_MASK)
 // Attributes for the 'fifo_level' field in the 'status' register.
-#define BT_REGS_STATUS_FIFO_LEVEL_SHIFT (9u)
-#define BT_REGS_STATUS_FIFO_LEVEL_MASK (0b1111111111111111u << 9u)
+#define BT_REGS_STATUS_FIFO_LEVEL_SHIFT (16u)
+#define BT_REGS_STATUS_FIFO_LEVEL_MASK (0b1111111111111111u << 16u)
 #define BT_REGS_STATUS_FIFO_LEVEL_MASK_INVERSE (~BT_REGS_STATUS_FIFO_LEVEL_MASK)
 
 // Address of the 'irq_status' register.
@@ -287,9 +357,49 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_FIFO_DROPPED_INDEX (18u)
 #define BT_REGS_FIFO_DROPPED_ADDR (4u * BT_REGS_FIFO_DROPPED_INDEX)
 
+// Address of the 'camera_format' register.
+// Mode 'Read, Write'.
+#define BT_REGS_CAMERA_FORMAT_INDEX (19u)
+#define BT_REGS_CAMERA_FORMAT_ADDR (4u * BT_REGS_CAMERA_FORMAT_INDEX)
+// Attributes for the 'line_width' field in the 'camera_format' register.
+#define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_SHIFT (0u)
+#define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK (0b1111111111111111u << 0u)
+#define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK_INVERSE (~BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK)
+
+// Address of the 'cam_fifo_lost' register.
+// Mode 'Read'.
+#define BT_REGS_CAM_FIFO_LOST_INDEX (20u)
+#define BT_REGS_CAM_FIFO_LOST_ADDR (4u * BT_REGS_CAM_FIFO_LOST_INDEX)
+
+// Address of the 'records_lost' register.
+// Mode 'Read'.
+#define BT_REGS_RECORDS_LOST_INDEX (21u)
+#define BT_REGS_RECORDS_LOST_ADDR (4u * BT_REGS_RECORDS_LOST_INDEX)
+
+// Address of the 'result_kind' register.
+// Mode 'Read'.
+#define BT_REGS_RESULT_KIND_INDEX (22u)
+#define BT_REGS_RESULT_KIND_ADDR (4u * BT_REGS_RESULT_KIND_INDEX)
+// Attributes for the 'kind' field in the 'result_kind' register.
+#define BT_REGS_RESULT_KIND_KIND_SHIFT (0u)
+#define BT_REGS_RESULT_KIND_KIND_MASK (0b11u << 0u)
+#define BT_REGS_RESULT_KIND_KIND_MASK_INVERSE (~BT_REGS_RESULT_KIND_KIND_MASK)
+// Attributes for the 'reserved' field in the 'result_kind' register.
+#define BT_REGS_RESULT_KIND_RESERVED_SHIFT (2u)
+#define BT_REGS_RESULT_KIND_RESERVED_MASK (0b111111u << 2u)
+#define BT_REGS_RESULT_KIND_RESERVED_MASK_INVERSE (~BT_REGS_RESULT_KIND_RESERVED_MASK)
+// Attributes for the 'records_waiting' field in the 'result_kind' register.
+#define BT_REGS_RESULT_KIND_RECORDS_WAITING_SHIFT (8u)
+#define BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK (0b11111111u << 8u)
+#define BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK_INVERSE (~BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK)
+// Attributes for the 'regions_waiting' field in the 'result_kind' register.
+#define BT_REGS_RESULT_KIND_REGIONS_WAITING_SHIFT (16u)
+#define BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK_INVERSE (~BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK)
+
 // Address of the 'word' register within the 'result' register array (array_index < 36).
 // Mode 'Read'.
-#define BT_REGS_RESULT_WORD_INDEX(array_index) (19u + (array_index) * 1u + 0u)
+#define BT_REGS_RESULT_WORD_INDEX(array_index) (23u + (array_index) * 1u + 0u)
 #define BT_REGS_RESULT_WORD_ADDR(array_index) (4u * BT_REGS_RESULT_WORD_INDEX(array_index))
 
 #endif // BT_REGS_REGS_H

@@ -9,9 +9,10 @@ import cocotb
 import numpy as np
 from blobtrack import regs
 from blobtrack.images import adversarial, salt_pepper
-from blobtrack.model import RAW_FEATURES, Config, region_key, run_frame
+from blobtrack.model import FLAG_NAMES, FRAME_FIELDS, RAW_FEATURES, Config, region_key, run_frame
 from cocotb.clock import Clock
-from cocotb.triggers import ClockCycles, RisingEdge
+from cocotb.triggers import ClockCycles, ReadOnly, RisingEdge
+from cocotb.utils import get_sim_time
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 from cocotbext.axi.constants import AxiResp
 
@@ -21,9 +22,36 @@ FIFO_DEPTH = int(os.environ["BT_FIFO_DEPTH"])
 A = {name: r["address"] for name, r in regs.REGISTERS.items()}
 
 
+def spots(w: int, h: int, centres) -> np.ndarray:
+    """A dark frame with 5x5 bright squares (clipped at the border) at the given centres."""
+    img = np.zeros((h, w), np.uint8)
+    for x, y in centres:
+        img[max(0, y - 2):y + 3, max(0, x - 2):x + 3] = 200
+    return img
+
+
+def decode_record(w: list[int]) -> dict:
+    """A frame record from its words, by the register map's record_* constants."""
+    flags = w[regs.RECORD_FLAGS_WORD]
+    return {
+        "frame": w[regs.RECORD_FRAME_WORD],
+        **{name: bool(flags >> i & 1) for i, name in enumerate(FLAG_NAMES)},
+        "width": w[regs.RECORD_SIZE_WORD] & 0xFFFF, "height": w[regs.RECORD_SIZE_WORD] >> 16,
+        "regions": w[regs.RECORD_REGIONS_WORD], "dropped_by_filter": w[regs.RECORD_SUPPRESSED_WORD],
+        "fifo_dropped": w[regs.RECORD_FIFO_DROPPED_WORD],
+        "max_labels": w[regs.RECORD_PEAK_LABELS_JOIN_WORD] & 0xFFFF,
+        "max_join_queue": w[regs.RECORD_PEAK_LABELS_JOIN_WORD] >> 16,
+        "max_finished_queue": w[regs.RECORD_PEAK_FIN_RR_WORD] & 0xFFFF,
+        "max_round_robin": w[regs.RECORD_PEAK_FIN_RR_WORD] >> 16,
+        "cycle_start": w[regs.RECORD_CYCLE_START_WORD], "cycle_last_pixel": w[regs.RECORD_CYCLE_LAST_WORD],
+        "cycle_done": w[regs.RECORD_CYCLE_DONE_WORD], "unused": w[regs.RECORD_CYCLE_DONE_WORD + 1:],
+    }
+
+
 class Tb:
     def __init__(self, dut):
         self.dut = dut
+        self.records: list[dict] = []
         dut.s_axi_aresetn.value = 0
         cocotb.start_soon(Clock(dut.s_axi_aclk, 10, unit="ns").start())
         self.axi = None
@@ -86,15 +114,32 @@ class Tb:
             await ClockCycles(self.dut.s_axi_aclk, 50)
         raise AssertionError("no frame-done")
 
-    async def pop_all(self):
+    async def pop_stream(self):
+        """Pop the result window until it is empty: ("region", dict) and ("frame", dict) items in order."""
         out = []
-        while not (await self.rd("status")) & 1:
-            words = [await self.rd(regs.RESULT_BASE + 4 * i) for i in range(regs.RESULT_LENGTH)]
-            vals = [words[2 * k] | words[2 * k + 1] << 32 for k in range(17)]
-            vals = [v - (1 << 64) if v >= 1 << 63 else v for v in vals]
-            out.append(dict(zip(RAW_FEATURES, vals)))
+        while True:
+            kind = regs.field(await self.rd("result_kind"), "result_kind", "kind")
+            if kind == regs.RESULT_KIND_NONE:
+                assert (await self.rd("status")) & 1  # fifo_empty agrees
+                return out
+            if kind == regs.RESULT_KIND_REGION:
+                words = [await self.rd(regs.RESULT_BASE + 4 * i) for i in range(regs.RESULT_LENGTH)]
+                vals = [words[2 * k] | words[2 * k + 1] << 32 for k in range(17)]
+                vals = [v - (1 << 64) if v >= 1 << 63 else v for v in vals]
+                region = dict(zip(RAW_FEATURES, vals))
+                region["frame"] = words[regs.REGION_FRAME_WORD]
+                region["cycle"] = words[regs.REGION_CYCLE_WORD]
+                out.append(("region", region))
+            else:
+                assert kind == regs.RESULT_KIND_FRAME, kind
+                out.append(("frame", decode_record([await self.rd(regs.RESULT_BASE + 4 * i) for i in range(12)])))
             await self.wr("command", 2)
-        return out
+
+    async def pop_all(self):
+        """The regions of the result stream (its frame records are kept in self.records)."""
+        items = await self.pop_stream()
+        self.records += [v for k, v in items if k == "frame"]
+        return [v for k, v in items if k == "region"]
 
 
 @cocotb.test()
@@ -136,7 +181,8 @@ async def read_write_strobes_clamps_and_errors(dut):
     await tb.wr("id", 0)
     assert await tb.rd("id") == 0x424C4F42  # read-only: ignored
     unmapped = 4 * (regs.RESULT_BASE // 4 + regs.RESULT_LENGTH)
-    for addr in (unmapped, 0xFC):
+    # the whole window is decoded: 0x100 and 0x1000 aliased id and threshold when only 8 bits were used
+    for addr in (unmapped, 0xFC, 0x100, 0x100 + A["threshold"], 0x1000, 0xFFFF_FFFC):
         assert (await tb.axi.read(addr, 4)).resp == AxiResp.SLVERR
         assert (await tb.axi.write(addr, b"\0\0\0\0")).resp == AxiResp.SLVERR
     assert await tb.rd("threshold") == 0x34  # nothing else changed
@@ -160,6 +206,7 @@ async def regions_frame_done_interrupts_and_w1c(dut):
     assert (await tb.rd("cycle_frame_end")) > (await tb.rd("cycle_frame_start"))
     got = await tb.pop_all()
     assert collections.Counter(map(region_key, got)) == collections.Counter(map(region_key, want.regions))
+    assert len(tb.records) == 1 and tb.records[0]["regions"] == len(want.regions)
     assert dut.irq_region.value == 0
     await tb.wr("irq_status", 2)
     assert dut.irq_frame.value == 0
@@ -274,3 +321,277 @@ async def misaligned_addresses_answer_slverr(dut):
         assert (await raw_read(addr))[0] == 2
         assert await raw_write(addr, 0x55) == 2
     assert await raw_read(A["threshold"]) == (0, 128)  # the misaligned writes changed nothing
+
+
+async def _drain_records(tb, frames):
+    await tb.wait_frames(frames)
+    return await tb.pop_stream()
+
+
+@cocotb.test()
+async def frame_records_follow_their_regions_in_order(dut):
+    """Frames back to back, nothing popped until the end: every region, then its frame's record."""
+    tb = Tb(dut)
+    await tb.reset()
+    imgs = [spots(MAX_W, MAX_H, [(5 + 9 * s, 3 + 7 * s), (MAX_W - 9, MAX_H - 6 - s)]) for s in range(3)]
+    cfg = Config(threshold=100, min_count=2)
+    await tb.wr("threshold", 100)
+    await tb.wr("min_count", 2)
+    await tb.wr("control", 1)
+    t0 = await tb.rd("cycle_counter")
+    for im in imgs:
+        await tb.stream(im, hblank=2)
+    items = await _drain_records(tb, len(imgs))
+    records = [v for k, v in items if k == "frame"]
+    assert [r["frame"] for r in records] == [0, 1, 2]
+    # the stream is frame 0's regions, record 0, frame 1's regions, record 1, ...
+    frame_of_item = [v["frame"] for _, v in items]
+    assert frame_of_item == sorted(frame_of_item)
+    kinds = [k for k, _ in items]
+    for i, rec in enumerate(records):
+        regions = [v for k, v in items if k == "region" and v["frame"] == i]
+        want = run_frame(imgs[i], cfg)
+        assert collections.Counter(map(region_key, regions)) == collections.Counter(map(region_key, want.regions))
+        assert kinds.index("frame") == len(regions) if i == 0 else True
+        assert rec["regions"] == len(want.regions) and rec["dropped_by_filter"] == want.dropped
+        assert (rec["width"], rec["height"]) == (MAX_W, MAX_H)
+        assert not any(rec[n] for n in FLAG_NAMES), rec
+        assert rec["fifo_dropped"] == 0 and rec["unused"] == [0]
+        assert t0 < rec["cycle_start"] < rec["cycle_last_pixel"] < rec["cycle_done"]
+        assert all(rec["cycle_last_pixel"] < r["cycle"] <= rec["cycle_done"] or r["cycle"] < rec["cycle_done"]
+                   for r in regions)
+        assert set(FRAME_FIELDS) <= set(rec)
+    for a, b in zip(records, records[1:]):
+        assert a["cycle_last_pixel"] < b["cycle_start"] and a["cycle_done"] < b["cycle_done"]
+    assert await tb.rd("cycle_frame_start") == records[-1]["cycle_start"]
+    assert await tb.rd("cycle_frame_end") == records[-1]["cycle_done"]
+
+
+@cocotb.test()
+async def a_full_region_fifo_never_loses_a_frame_record(dut):
+    tb = Tb(dut)
+    await tb.reset()
+    img = adversarial("blocks").image[:MAX_H, :MAX_W]  # more regions than the FIFO holds
+    n = len(run_frame(img, Config(threshold=100)).regions)
+    assert n > FIFO_DEPTH
+    await tb.wr("threshold", 100)
+    await tb.wr("control", 1)
+    for _ in range(3):
+        await tb.stream(img)
+    items = await _drain_records(tb, 3)
+    records = [v for k, v in items if k == "frame"]
+    regions = [v for k, v in items if k == "region"]
+    assert [r["frame"] for r in records] == [0, 1, 2]
+    assert len(regions) == FIFO_DEPTH and all(r["frame"] == 0 for r in regions)
+    # every lost region is counted in its own frame's record and in the total
+    assert [r["fifo_dropped"] for r in records] == [n - FIFO_DEPTH, n, n]
+    assert [r["regions"] for r in records] == [n, n, n]
+    assert await tb.rd("fifo_dropped") == 3 * n - FIFO_DEPTH
+    assert await tb.rd("records_lost") == 0
+
+
+@cocotb.test()
+async def line_width_removes_the_padding_of_the_last_beat(dut):
+    """A camera of 3k+2 pixels whose receiver marks every pixel of every beat valid (as the ZedBoard top)."""
+    tb = Tb(dut)
+    await tb.reset()
+    w = MAX_W - 2 if (MAX_W - 2) % 3 == 2 else MAX_W - 1 - (MAX_W - 1) % 3 + 2 - 3
+    assert w % 3 == 2
+    # spots, two of them touching the last column: the bright padding pixel would join them
+    img = spots(w, MAX_H, [(3, 3), (w - 3, 10), (w - 4, 30), (20, 20)])
+    padded = np.full((MAX_H, w + 1), 255, np.uint8)  # the padding pixel is bright
+    padded[:, :w] = img
+    want = run_frame(img, Config(threshold=100))
+    await tb.wr("threshold", 100)
+    await tb.wr("control", 1)
+    await tb.wr("camera_format", w)
+    assert await tb.rd("camera_format") == w
+    await tb.stream(padded)
+    await tb.wait_frames(1)
+    got = await tb.pop_all()
+    assert collections.Counter(map(region_key, got)) == collections.Counter(map(region_key, want.regions))
+    assert (tb.records[-1]["width"], tb.records[-1]["height"]) == (w, MAX_H)
+    # without the format the padding column is foreground: the regions differ
+    await tb.wr("camera_format", 0)
+    await tb.stream(padded)
+    await tb.wait_frames(2)
+    got = await tb.pop_all()
+    assert tb.records[-1]["width"] == w + 1
+    assert collections.Counter(map(region_key, got)) != collections.Counter(map(region_key, want.regions))
+
+
+class RawBus:
+    """The AXI4-Lite channels driven by hand, so that a write lands in a chosen clock. Clock edges are
+    numbered from the reset release by simulation time, the same in every coroutine."""
+
+    def __init__(self, dut):
+        self.dut, self.clk, self.t0 = dut, dut.s_axi_aclk, 0
+        for s in (dut.s_axi_arvalid, dut.s_axi_awvalid, dut.s_axi_wvalid, dut.cam_fv, dut.cam_lv, dut.cam_dv):
+            s.value = 0
+        dut.s_axi_rready.value = 1
+        dut.s_axi_bready.value = 1
+        dut.cam_lost.value = 0
+
+    def idx(self) -> int:
+        """The number of the rising edge that just passed (call right after awaiting one)."""
+        return round((get_sim_time("ns") - self.t0) / 10)
+
+    async def edge(self, n=1):
+        for _ in range(n):
+            await RisingEdge(self.clk)
+
+    async def reset(self):
+        self.dut.s_axi_aresetn.value = 0
+        self.dut.cam_lost.value = 0
+        await self.edge(5)
+        self.dut.s_axi_aresetn.value = 1
+        self.t0 = get_sim_time("ns")
+        await self.edge(2)
+
+    async def write(self, addr, data):
+        """Called right after edge j, the write is performed at edge j + 1."""
+        d = self.dut
+        d.s_axi_awaddr.value, d.s_axi_wdata.value, d.s_axi_wstrb.value = addr, data, 0xF
+        d.s_axi_awvalid.value = d.s_axi_wvalid.value = 1
+        await self.edge()
+        d.s_axi_awvalid.value = d.s_axi_wvalid.value = 0
+        await self.edge()  # the response leaves
+
+    async def read(self, addr):
+        d = self.dut
+        d.s_axi_araddr.value = addr
+        d.s_axi_arvalid.value = 1
+        await self.edge()
+        d.s_axi_arvalid.value = 0
+        await self.edge()
+        return int(d.s_axi_rdata.value)
+
+
+async def _stream_rows(bus, rows, cut_last=False, no_lines=False):
+    """Rows of any length (ragged, wider than the core); cut_last drops frame valid inside the last row."""
+    d = bus.dut
+    d.cam_fv.value = 1
+    await bus.edge(2)
+    if not no_lines:
+        for y, row in enumerate(rows):
+            d.cam_lv.value = 1
+            beats = (len(row) + 2) // 3
+            for b in range(beats):
+                data = keep = 0
+                for i in range(3):
+                    if 3 * b + i < len(row):
+                        data |= int(row[3 * b + i]) << (8 * i)
+                        keep |= 1 << i
+                d.cam_dv.value, d.cam_data.value, d.cam_keep.value = 1, data, keep
+                await bus.edge()
+                if cut_last and y == len(rows) - 1 and b == beats // 2:
+                    break
+            d.cam_dv.value, d.cam_keep.value = 0, 7
+            if cut_last and y == len(rows) - 1:
+                break
+            d.cam_lv.value = 0
+            await bus.edge(2)
+    d.cam_fv.value = 0
+    d.cam_lv.value = 0
+    await bus.edge(3)
+
+
+REC_DEPTH = 16  # bt_axi_blob's REC_DEPTH_G default
+
+
+def _comb(w: int, h: int) -> np.ndarray:
+    """1-pixel lines every third column that meet in a bar in the bottom row: more joins at once than
+    a small core's join queue holds (the structured worst case of issue 15)."""
+    img = np.zeros((h, w), np.uint8)
+    img[:, ::3] = 200
+    img[-1, :] = 200
+    return img
+
+
+def _w1c_scenarios():
+    img = spots(12, 6, [(4, 2)])
+    return {
+        "frame_done": dict(rows=list(img)),
+        "too_large_line_length": dict(rows=[np.full(MAX_W + 4 - (y % 2), 200, np.uint8) for y in range(4)]),
+        "truncated": dict(rows=list(img), cut_last=True),
+        "no_lines": dict(rows=[], no_lines=True),
+        "pool_or_join": dict(rows=list(_comb(MAX_W, 12))),
+        "record_lost": dict(rows=list(img), frames=REC_DEPTH + 1),
+        "cam_overflow": dict(rows=None),
+    }
+
+
+@cocotb.test()
+async def w1c_in_the_clock_of_an_event_loses_nothing(dut):
+    """For every sticky bit and the frame interrupt: acknowledge one clock before, in, and one clock
+    after the clock in which the event is registered. An event at or after the clear must stay pending."""
+    cocotb.start_soon(Clock(dut.s_axi_aclk, 10, unit="ns").start())
+    bus = RawBus(dut)
+    bits = {f: b for f, (b, _) in regs.REGISTERS["status"]["fields"].items()}
+    scenarios = _w1c_scenarios()
+
+    async def run(sc, ack=None, at=None):
+        """Stream the scenario; with ack=(register, value), perform that write at edge `at`. Returns the
+        edge that registered the scenario's last event, status, irq_status and the irq_frame line."""
+        await bus.reset()
+        await bus.write(A["threshold"], 100)
+        await bus.write(A["control"], 0b101)  # enable, frame interrupt
+        seen = []
+
+        async def watch():
+            while True:
+                await RisingEdge(bus.clk)
+                await ReadOnly()
+                if int(dut.o_done.value):  # set by this edge: registered by the next one
+                    seen.append(bus.idx() + 1)
+
+        async def acknowledge():
+            while bus.idx() < at - 1:
+                await bus.edge()
+            assert bus.idx() == at - 1, "the acknowledge came too late to be placed"
+            await bus.write(A[ack[0]], ack[1])
+
+        w = cocotb.start_soon(watch())
+        a = cocotb.start_soon(acknowledge()) if ack is not None else None
+        s = scenarios[sc]
+        if s["rows"] is None:  # the camera FIFO reports lost words (a change of its counter)
+            await bus.edge(40)
+            dut.cam_lost.value = 3
+            seen.append(bus.idx() + 1)
+            n_events = 1
+        else:
+            n_events = s.get("frames", 1)
+            for _ in range(n_events):
+                await _stream_rows(bus, s["rows"], s.get("cut_last", False), s.get("no_lines", False))
+        if a is not None:
+            await a
+        while len(seen) < n_events:
+            await bus.edge()
+        await bus.edge(30)
+        w.cancel()
+        return seen[-1], await bus.read(A["status"]), await bus.read(A["irq_status"]), int(dut.irq_frame.value)
+
+    cases = [(sc, "status", 0xFFFF_FFFF) for sc in scenarios] + [("frame_done", "irq_status", 0b10)]
+    for sc, reg, value in cases:
+        event, st0, irq0, line0 = await run(sc)
+        want = st0 & 0xFFFC  # the sticky bits the scenario raised
+        if reg == "status":
+            named = {f for f, b in bits.items() if want >> b & 1 and f != "reserved"}
+            expect = {"record_lost": {"record_lost", "frame_done"}, "cam_overflow": {"cam_overflow"},
+                      "too_large_line_length": {"too_large", "line_length", "frame_done"},
+                      "truncated": {"truncated", "line_length", "frame_done"}, "no_lines": {"no_lines", "frame_done"},
+                      "frame_done": {"frame_done"}}.get(sc)
+            if expect is not None:
+                assert named == expect, (sc, named)
+            else:
+                assert named & {"pool_exhausted", "join_overflow"}, (sc, named)
+        else:
+            assert irq0 & 0b10 and line0 == 1
+        for off in (-1, 0, 1):
+            ev2, st, irq, line = await run(sc, (reg, value), event + off)
+            assert ev2 == event, "the scenario is not deterministic"
+            stays = off <= 0  # the clear comes before or in the clock of the event
+            if reg == "status":
+                assert (st & want) == (want if stays else 0), (sc, off, hex(st), hex(want))
+            else:
+                assert bool(irq & 0b10) == stays and line == int(stays), (sc, off, irq, line)

@@ -3,9 +3,10 @@
 import os
 from pathlib import Path
 
-from blobtrack.rtl.ghdl import ROOT, RTL_FILES
+from blobtrack.rtl.files import AXI_FILES, RTL_FILES
+from blobtrack.rtl.ghdl import ROOT
 
-SOURCES = [ROOT / f for f in RTL_FILES] + [ROOT / "pl/rtl/axi/bt_regs_pkg.vhd", ROOT / "pl/rtl/axi/bt_axi_blob.vhd"]
+SOURCES = [ROOT / f for f in RTL_FILES + AXI_FILES]
 GENERICS = {"MAX_W_G": 64, "MAX_H_G": 48, "LABELS_G": 64, "JQ_DEPTH_G": 16, "FIFO_DEPTH_G": 8}
 
 
@@ -24,4 +25,4 @@ def test_axi_wrapper_with_cocotb(tmp_path):
     from cocotb_tools.runner import get_results
 
     total, failed = get_results(results)
-    assert total == 6 and failed == 0, f"{failed} of {total} cocotb tests failed (see {results})"
+    assert total == 10 and failed == 0, f"{failed} of {total} cocotb tests failed (see {results})"

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: MIT
 """The per-frame record (docs/semantics.md) from the golden model, GHDL and the Verilator netlist."""
+import itertools
+
 import numpy as np
 import pytest
 from blobtrack.images import adversarial, salt_pepper
@@ -41,7 +43,7 @@ def test_every_engine_reports_every_field():
 
 
 def test_size_flags_and_counts_per_frame(runs):
-    imgs, cmds, ghdl, _ = runs
+    imgs, _cmds, ghdl, _ = runs
     st = [r.status for r in ghdl]
     for s in st:
         assert set(FRAME_FIELDS) <= set(s)
@@ -59,7 +61,7 @@ def test_size_flags_and_counts_per_frame(runs):
 
 
 def test_time_stamps_are_ordered_and_match_the_camera(runs):
-    imgs, cmds, ghdl, _ = runs
+    _imgs, cmds, ghdl, _ = runs
     prev_done = -1
     for i, r in enumerate(ghdl):
         s = r.status
@@ -70,7 +72,7 @@ def test_time_stamps_are_ordered_and_match_the_camera(runs):
         # pre-processing's two input registers
         assert s["cycle_done"] - s["cycle_last_pixel"] == s["frame_done_latency"] - 2 or cmds[i] == "empty", (i, s)
     # frames follow each other: the next frame starts after the previous frame's last pixel
-    for a, b in zip(ghdl, ghdl[1:]):
+    for a, b in itertools.pairwise(ghdl):
         assert b.status["cycle_start"] > a.status["cycle_last_pixel"]
     # a full frame of the comb: lines of 34 beats plus hblank, so the last pixel comes that much later
     s0 = ghdl[0].status

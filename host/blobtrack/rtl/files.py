@@ -22,8 +22,8 @@ RTL_FILES = [
     "pl/rtl/core/bt_core.vhd",
     "pl/rtl/core/bt_core_top.vhd",
 ]
-# the AXI4-Lite wrapper on top of the core
-AXI_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/axi/bt_axi_blob.vhd"]
+# the AXI4-Lite wrapper on top of the core (with the camera line-width stage it instantiates)
+AXI_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/video/bt_line_width.vhd", "pl/rtl/axi/bt_axi_blob.vhd"]
 # camera input: clock crossing, Bayer to grey, test pattern
 VIDEO_FILES = ["pl/rtl/video/bt_cdc_fifo.vhd", "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd"]
 # the ZedBoard top on top of all of them
