@@ -361,7 +361,7 @@ async def frame_records_follow_their_regions_in_order(dut):
         assert all(rec["cycle_last_pixel"] < r["cycle"] <= rec["cycle_done"] or r["cycle"] < rec["cycle_done"]
                    for r in regions)
         assert set(FRAME_FIELDS) <= set(rec)
-    for a, b in zip(records, records[1:]):
+    for a, b in itertools.pairwise(records):
         assert a["cycle_last_pixel"] < b["cycle_start"] and a["cycle_done"] < b["cycle_done"]
     assert await tb.rd("cycle_frame_start") == records[-1]["cycle_start"]
     assert await tb.rd("cycle_frame_end") == records[-1]["cycle_done"]
@@ -511,13 +511,13 @@ def _comb(w: int, h: int) -> np.ndarray:
 def _w1c_scenarios():
     img = spots(12, 6, [(4, 2)])
     return {
-        "frame_done": dict(rows=list(img)),
-        "too_large_line_length": dict(rows=[np.full(MAX_W + 4 - (y % 2), 200, np.uint8) for y in range(4)]),
-        "truncated": dict(rows=list(img), cut_last=True),
-        "no_lines": dict(rows=[], no_lines=True),
-        "pool_or_join": dict(rows=list(_comb(MAX_W, 12))),
-        "record_lost": dict(rows=list(img), frames=REC_DEPTH + 1),
-        "cam_overflow": dict(rows=None),
+        "frame_done": {"rows": list(img)},
+        "too_large_line_length": {"rows": [np.full(MAX_W + 4 - (y % 2), 200, np.uint8) for y in range(4)]},
+        "truncated": {"rows": list(img), "cut_last": True},
+        "no_lines": {"rows": [], "no_lines": True},
+        "pool_or_join": {"rows": list(_comb(MAX_W, 12))},
+        "record_lost": {"rows": list(img), "frames": REC_DEPTH + 1},
+        "cam_overflow": {"rows": None},
     }
 
 
