@@ -42,6 +42,15 @@ set_property -dict {PACKAGE_PIN L17 IOSTANDARD LVCMOS25} [get_ports {cl_data[21]
 set_property -dict {PACKAGE_PIN M17 IOSTANDARD LVCMOS25} [get_ports {cl_data[22]}]
 set_property -dict {PACKAGE_PIN K19 IOSTANDARD LVCMOS25} [get_ports {cl_data[23]}]
 
+# Pmod JA (bank 13, 3.3 V): CAN0 and I2C0 of the PS through EMIO (docs/pl/top.md has the wiring)
+# JA1 = TXD and JA2 = RXD of a 3.3 V CAN transceiver board (SN65HVD230 / TCAN330 class), JA5 GND, JA6 3V3
+set_property -dict {PACKAGE_PIN Y11  IOSTANDARD LVCMOS33} [get_ports can_tx]
+set_property -dict {PACKAGE_PIN AA11 IOSTANDARD LVCMOS33} [get_ports can_rx]
+# JA7 = SCL and JA8 = SDA to the camera sensor (open drain; the weak pull-ups only help a short cable,
+# fit 2.2 kOhm to 3V3 on the sensor side)
+set_property -dict {PACKAGE_PIN AB11 IOSTANDARD LVCMOS33 PULLUP true} [get_ports i2c_scl]
+set_property -dict {PACKAGE_PIN AB10 IOSTANDARD LVCMOS33 PULLUP true} [get_ports i2c_sda]
+
 # two of the user LEDs: LD0 frame-done interrupt, LD1 camera FIFO overflow
 set_property -dict {PACKAGE_PIN T22 IOSTANDARD LVCMOS33} [get_ports {led[0]}]
 set_property -dict {PACKAGE_PIN T21 IOSTANDARD LVCMOS33} [get_ports {led[1]}]

@@ -14,8 +14,11 @@ def test_generated_files_are_not_stale():
 
 def test_python_module_agrees_with_the_toml_source():
     src = tomllib.loads(regmap.SOURCE.read_text())
-    names = [k for k, v in src.items() if v.get("type") != "register_array"]
+    names = [k for k, v in src.items() if v.get("type") not in ("register_array", "constant")]
     assert list(regs.REGISTERS) == names
+    for k, v in src.items():  # the result window's layout constants
+        if v.get("type") == "constant":
+            assert getattr(regs, k.upper()) == v["value"]
     assert regs.REGISTERS["id"]["reset"] == 0x424C4F42
     assert regs.REGISTERS["threshold"]["reset"] == 128
     addresses = [r["address"] for r in regs.REGISTERS.values()]

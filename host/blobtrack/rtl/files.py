@@ -27,7 +27,7 @@ AXI_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/video/bt_line_width.vhd", "pl
 # camera input: clock crossing, Bayer to grey, test pattern
 VIDEO_FILES = ["pl/rtl/video/bt_cdc_fifo.vhd", "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd"]
 # the ZedBoard top on top of all of them
-TOP_FILES = [*AXI_FILES, *VIDEO_FILES, "pl/rtl/top/bt_zed_top.vhd"]
+TOP_FILES = [*AXI_FILES, *VIDEO_FILES, "pl/rtl/top/bt_zed_pl.vhd", "pl/rtl/top/bt_zed_top.vhd"]
 ALL_FILES = [*RTL_FILES, *TOP_FILES]
 
 if __name__ == "__main__":

@@ -186,8 +186,15 @@ begin
               Out_Status => o_status);
 
   -- a region and a frame-done never come in the same clock (bt_merge_features issues one command a clock)
-  assert not (rising_edge(s_axi_aclk) and (o_valid = '1' or o_dropped = '1') and o_done = '1')
-    report "bt_axi_blob: a region and a frame-done in the same clock" severity failure;
+  -- pragma translate_off
+  p_check : process (s_axi_aclk)
+  begin
+    if rising_edge(s_axi_aclk) then
+      assert not ((o_valid = '1' or o_dropped = '1') and o_done = '1')
+        report "bt_axi_blob: a region and a frame-done in the same clock" severity failure;
+    end if;
+  end process;
+  -- pragma translate_on
 
   -- region FIFO: 17 features (64 bits each), the emission cycle and the frame number
   f_din  <= std_logic_vector(frames) & std_logic_vector(cycles)

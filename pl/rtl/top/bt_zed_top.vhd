@@ -1,13 +1,13 @@
 -- SPDX-License-Identifier: MIT
 -- bt_zed_top: the XC7Z020 on the ZedBoard. PS7 (general-purpose master 0,
--- FCLK0 = 100 MHz, IRQ_F2P[0] region available and [1] frame done, i.e. GIC
+-- FCLK0 = 100 MHz, IRQ_F2P[0] result available and [1] frame done, i.e. GIC
 -- interrupt IDs 61 and 62 / shared peripheral interrupts 29 and 30), the AXI3
--- port narrowed to AXI4-Lite (IDs echoed, single beats), the CameraLink base
--- input from a DS90CR288A-class receiver on an FMC add-on (3 x 8 bits, frame,
--- line and data valid, pixel clock up to 85 MHz) crossed into the 100 MHz domain
--- by a 16-entry asynchronous FIFO, an optional Bayer-to-grey stage, the built-in
--- test pattern selected by register, and bt_axi_blob.
--- Vendor primitives (PS7, BUFG) appear here and nowhere else.
+-- port narrowed to AXI4-Lite (IDs echoed, single beats), CAN0 through EMIO to
+-- Pmod JA (TX, RX for a 3.3 V transceiver), I2C0 through EMIO to Pmod JA
+-- (open drain, for the camera sensor's window registers), and bt_zed_pl: the
+-- CameraLink base input from a DS90CR288A-class receiver on an FMC add-on
+-- crossed into the 100 MHz domain, Bayer, test pattern, bt_axi_blob.
+-- Vendor primitives (PS7, BUFG, IOBUF) appear here and nowhere else.
 -- Doc: docs/pl/top.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -50,6 +50,11 @@ entity bt_zed_top is
     cl_lval     : in  std_logic;
     cl_dval     : in  std_logic;
     cl_data     : in  std_logic_vector(23 downto 0);
+    -- Pmod JA: CAN0 to a 3.3 V transceiver, I2C0 to the camera sensor
+    can_tx      : out std_logic;
+    can_rx      : in  std_logic;
+    i2c_scl     : inout std_logic;
+    i2c_sda     : inout std_logic;
     led         : out std_logic_vector(1 downto 0)
   );
 end entity;
@@ -78,8 +83,15 @@ architecture rtl of bt_zed_top is
       MAXIGP0WDATA : out std_logic_vector(31 downto 0); MAXIGP0WSTRB : out std_logic_vector(3 downto 0);
       MAXIGP0WVALID : out std_logic; MAXIGP0WREADY : in std_logic;
       MAXIGP0BID : in std_logic_vector(11 downto 0); MAXIGP0BRESP : in std_logic_vector(1 downto 0);
-      MAXIGP0BVALID : in std_logic; MAXIGP0BREADY : out std_logic
+      MAXIGP0BVALID : in std_logic; MAXIGP0BREADY : out std_logic;
+      EMIOCAN0PHYTX : out std_logic; EMIOCAN0PHYRX : in std_logic;
+      EMIOI2C0SCLI : in std_logic; EMIOI2C0SCLO : out std_logic; EMIOI2C0SCLTN : out std_logic;
+      EMIOI2C0SDAI : in std_logic; EMIOI2C0SDAO : out std_logic; EMIOI2C0SDATN : out std_logic
     );
+  end component;
+
+  component IOBUF is
+    port (I : in std_logic; T : in std_logic; O : out std_logic; IO : inout std_logic);
   end component;
 
   component BUFG is
@@ -96,10 +108,8 @@ architecture rtl of bt_zed_top is
   signal rdata, wdata : std_logic_vector(31 downto 0);
   signal wstrb : std_logic_vector(3 downto 0);
   signal rresp, bresp : std_logic_vector(1 downto 0);
-  signal c_fv, c_lv, c_dv, t_fv, t_lv, t_dv, g_fv, g_lv, g_dv, s_fv, s_lv, s_dv : std_logic;
-  signal c_data, t_data, g_data, s_data : std_logic_vector(23 downto 0);
-  signal c_keep, t_keep, g_keep, s_keep : std_logic_vector(2 downto 0);
-  signal use_pattern, irq_region, irq_frame, cam_ovf, rst : std_logic;
+  signal irq_region, irq_frame : std_logic;
+  signal scl_i, scl_o, scl_tn, sda_i, sda_o, sda_tn : std_logic;
 begin
   u_ps7 : PS7
     port map (
@@ -115,12 +125,17 @@ begin
       MAXIGP0AWADDR => awaddr, MAXIGP0AWID => awid, MAXIGP0AWPROT => awprot, MAXIGP0AWVALID => awvalid,
       MAXIGP0AWREADY => awready, MAXIGP0WDATA => wdata, MAXIGP0WSTRB => wstrb, MAXIGP0WVALID => wvalid,
       MAXIGP0WREADY => wready, MAXIGP0BID => bid, MAXIGP0BRESP => bresp, MAXIGP0BVALID => bvalid,
-      MAXIGP0BREADY => bready);
+      MAXIGP0BREADY => bready, EMIOCAN0PHYTX => can_tx, EMIOCAN0PHYRX => can_rx,
+      EMIOI2C0SCLI => scl_i, EMIOI2C0SCLO => scl_o, EMIOI2C0SCLTN => scl_tn,
+      EMIOI2C0SDAI => sda_i, EMIOI2C0SDAO => sda_o, EMIOI2C0SDATN => sda_tn);
+
+  -- I2C: the controller drives low or releases the line (T = the PS7's active-low output enable)
+  u_scl : IOBUF port map (I => scl_o, T => scl_tn, O => scl_i, IO => i2c_scl);
+  u_sda : IOBUF port map (I => sda_o, T => sda_tn, O => sda_i, IO => i2c_sda);
 
   u_bufg_core : BUFG port map (I => fclk_v(0), O => clk);
   u_bufg_cam  : BUFG port map (I => cl_clk, O => cam_clk);
   aresetn <= fclk_rst_v(0);
-  rst     <= not aresetn;
 
   -- AXI3 to AXI4-Lite: the PS issues single-beat accesses here; IDs are returned with the response
   p_ids : process (clk)
@@ -131,48 +146,18 @@ begin
     end if;
   end process;
 
-  u_cdc : entity work.bt_cdc_fifo
-    generic map (DEPTH_LOG2_G => 4)
-    port map (Cam_Clk => cam_clk, Cam_Rst => '0', Cam_Fv => cl_fval, Cam_Lv => cl_lval, Cam_Dv => cl_dval,
-              Cam_Data => cl_data, Cam_Keep => "111", Cam_Overflow => cam_ovf, Clk => clk, Rst => rst,
-              Out_Fv => c_fv, Out_Lv => c_lv, Out_Dv => c_dv, Out_Data => c_data, Out_Keep => c_keep);
-
-  u_pattern : entity work.bt_test_pattern
-    generic map (WIDTH_G => MAX_W_G, HEIGHT_G => MAX_H_G, SPOTS_G => 4, SIZE_G => 6, FRAME_GAP_G => 1000)
-    port map (Clk => clk, Rst => rst, Enable => use_pattern, Out_Fv => t_fv, Out_Lv => t_lv, Out_Dv => t_dv,
-              Out_Data => t_data, Out_Keep => t_keep);
-
-  g_bayer : if BAYER_G generate
-    u_bayer : entity work.bt_bayer_grey
-      generic map (MAX_W_G => MAX_W_G)
-      port map (Clk => clk, Rst => rst, Enable => '1', In_Fv => c_fv, In_Lv => c_lv, In_Dv => c_dv,
-                In_Data => c_data, In_Keep => c_keep, Out_Fv => g_fv, Out_Lv => g_lv, Out_Dv => g_dv,
-                Out_Data => g_data, Out_Keep => g_keep);
-  else generate
-    g_fv <= c_fv; g_lv <= c_lv; g_dv <= c_dv; g_data <= c_data; g_keep <= c_keep;
-  end generate;
-
-  -- stream selector: camera or test pattern (switch between frames)
-  s_fv   <= t_fv   when use_pattern = '1' else g_fv;
-  s_lv   <= t_lv   when use_pattern = '1' else g_lv;
-  s_dv   <= t_dv   when use_pattern = '1' else g_dv;
-  s_data <= t_data when use_pattern = '1' else g_data;
-  s_keep <= t_keep when use_pattern = '1' else g_keep;
-
-  u_blob : entity work.bt_axi_blob
-    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_G,
-                 FIFO_DEPTH_G => 64, ADDR_W_G => 8)
-    port map (s_axi_aclk => clk, s_axi_aresetn => aresetn, s_axi_awaddr => awaddr(7 downto 0),
-              s_axi_awprot => awprot, s_axi_awvalid => awvalid, s_axi_awready => awready, s_axi_wdata => wdata,
-              s_axi_wstrb => wstrb, s_axi_wvalid => wvalid, s_axi_wready => wready, s_axi_bresp => bresp,
-              s_axi_bvalid => bvalid, s_axi_bready => bready, s_axi_araddr => araddr(7 downto 0),
-              s_axi_arprot => arprot, s_axi_arvalid => arvalid, s_axi_arready => arready, s_axi_rdata => rdata,
-              s_axi_rresp => rresp, s_axi_rvalid => rvalid, s_axi_rready => rready,
-              cam_fv => s_fv, cam_lv => s_lv, cam_dv => s_dv, cam_data => s_data, cam_keep => s_keep,
-              test_pattern => use_pattern, irq_region => irq_region, irq_frame => irq_frame);
+  u_pl : entity work.bt_zed_pl
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_G => JQ_G, FIFO_G => 64,
+                 BAYER_G => BAYER_G, BASE_ADDR_G => 16#43C00000#)
+    port map (Clk => clk, Rst_n => aresetn, s_axi_awaddr => awaddr, s_axi_awprot => awprot,
+              s_axi_awvalid => awvalid, s_axi_awready => awready, s_axi_wdata => wdata, s_axi_wstrb => wstrb,
+              s_axi_wvalid => wvalid, s_axi_wready => wready, s_axi_bresp => bresp, s_axi_bvalid => bvalid,
+              s_axi_bready => bready, s_axi_araddr => araddr, s_axi_arprot => arprot, s_axi_arvalid => arvalid,
+              s_axi_arready => arready, s_axi_rdata => rdata, s_axi_rresp => rresp, s_axi_rvalid => rvalid,
+              s_axi_rready => rready, Cam_Clk => cam_clk, Cam_Fval => cl_fval, Cam_Lval => cl_lval,
+              Cam_Dval => cl_dval, Cam_Data => cl_data, Irq_Region => irq_region, Irq_Frame => irq_frame,
+              Led => led);
 
   irq(0) <= irq_region;  -- IRQ_F2P[0]: GIC ID 61
   irq(1) <= irq_frame;   -- IRQ_F2P[1]: GIC ID 62
-  led(0) <= irq_frame;
-  led(1) <= cam_ovf;
 end architecture;

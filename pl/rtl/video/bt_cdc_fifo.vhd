@@ -4,7 +4,9 @@
 -- with a change of frame or line valid; the core side reads one word per clock
 -- while any is there. When empty, it keeps frame and line valid and shows data
 -- valid low. Gray-coded pointers cross through two-register synchronizers.
--- Overflow (a camera faster than the core for longer than the FIFO) is sticky.
+-- Overflow (a camera faster than the core for longer than the FIFO) is sticky;
+-- every lost word is also counted, and the count crosses into the core clock
+-- Gray-coded (it changes by at most one per camera clock), as Out_Lost.
 -- Doc: docs/pl/video.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -31,7 +33,8 @@ entity bt_cdc_fifo is
     Out_Lv       : out std_logic;
     Out_Dv       : out std_logic;
     Out_Data     : out std_logic_vector(23 downto 0);
-    Out_Keep     : out std_logic_vector(2 downto 0)
+    Out_Keep     : out std_logic_vector(2 downto 0);
+    Out_Lost     : out unsigned(15 downto 0)  -- camera words lost, modulo 2^16
   );
 end entity;
 
@@ -47,13 +50,25 @@ architecture rtl of bt_cdc_fifo is
   signal o_data : std_logic_vector(23 downto 0) := (others => '0');
   signal o_keep : std_logic_vector(2 downto 0) := "111";
   signal rd_word : std_logic_vector(29 downto 0);
+  subtype cnt_t is unsigned(15 downto 0);
+  signal lost, lost_gray, lgray_r1, lgray_r2, lost_r : cnt_t := (others => '0');
 
   attribute ASYNC_REG : string;
-  attribute ASYNC_REG of rgray_w1, rgray_w2, wgray_r1, wgray_r2 : signal is "TRUE";
+  attribute ASYNC_REG of rgray_w1, rgray_w2, wgray_r1, wgray_r2, lgray_r1, lgray_r2 : signal is "TRUE";
 
-  function to_gray(b : ptr_t) return ptr_t is
+  function to_gray(b : unsigned) return unsigned is
   begin
     return b xor shift_right(b, 1);
+  end function;
+
+  function from_gray(g : cnt_t) return cnt_t is
+    variable b : cnt_t;
+  begin
+    b(15) := g(15);
+    for i in 14 downto 0 loop
+      b(i) := b(i + 1) xor g(i);
+    end loop;
+    return b;
   end function;
 begin
   -- write side (camera clock)
@@ -73,6 +88,8 @@ begin
       if push = '1' then
         if full then
           ovf <= '1';
+          lost <= lost + 1;
+          lost_gray <= to_gray(lost + 1);
         else
           mem(to_integer(wptr(DEPTH_LOG2_G - 1 downto 0))) <= Cam_Fv & Cam_Lv & Cam_Dv & Cam_Keep & Cam_Data;
           wptr <= wptr + 1;
@@ -85,6 +102,8 @@ begin
         fv_q <= '0';
         lv_q <= '0';
         ovf <= '0';
+        lost <= (others => '0');
+        lost_gray <= (others => '0');
       end if;
     end if;
   end process;
@@ -97,6 +116,9 @@ begin
     if rising_edge(Clk) then
       wgray_r1 <= wptr_gray;
       wgray_r2 <= wgray_r1;
+      lgray_r1 <= lost_gray;
+      lgray_r2 <= lgray_r1;
+      lost_r   <= from_gray(lgray_r2);
       if rptr_gray /= wgray_r2 then
         o_fv   <= rd_word(29);
         o_lv   <= rd_word(28);
@@ -124,4 +146,5 @@ begin
   Out_Dv   <= o_dv;
   Out_Data <= o_data;
   Out_Keep <= o_keep;
+  Out_Lost <= lost_r;
 end architecture;
