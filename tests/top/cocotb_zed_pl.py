@@ -7,13 +7,12 @@ import os
 
 import cocotb
 import numpy as np
+from blobtrack import regs
+from blobtrack.model import RAW_FEATURES, Config, region_key, run_frame
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, RisingEdge
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 from cocotbext.axi.constants import AxiResp
-
-from blobtrack import regs
-from blobtrack.model import RAW_FEATURES, Config, region_key, run_frame
 
 BASE = 0x43C0_0000
 A = {name: BASE + r["address"] for name, r in regs.REGISTERS.items()}
