@@ -22,11 +22,20 @@ step "C headers: -std=c11 -Wall -Wextra -Werror (gcc, arm-none-eabi-gcc)"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for h in $(git ls-files 'ps_baremetal/*.h' 'linux_driver/*.h'); do
+  inc=(-I"$PWD/ps_baremetal/include" -I"$PWD/ps_baremetal/lib/include")
   printf '#include "%s"\n' "$PWD/$h" > "$tmp/h.c"
   for cc in gcc arm-none-eabi-gcc; do
     command -v "$cc" >/dev/null || { echo "lint: $cc missing (make setup)"; fail=1; continue; }
-    "$cc" -std=c11 -Wall -Wextra -Werror -Wpedantic -fsyntax-only "$tmp/h.c" || { echo "lint: $h ($cc)"; fail=1; }
+    "$cc" -std=c11 -Wall -Wextra -Werror -Wpedantic "${inc[@]}" -fsyntax-only "$tmp/h.c" || { echo "lint: $h ($cc)"; fail=1; }
   done
+done
+
+step "portable C library: host gcc (-fanalyzer) and arm-none-eabi-gcc (Cortex-A9), -Werror"
+for c in $(git ls-files 'ps_baremetal/lib/source/*.c'); do
+  gcc -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -fanalyzer -Ips_baremetal/lib/include -c "$c" -o "$tmp/o.o" \
+    || { echo "lint: $c (gcc)"; fail=1; }
+  arm-none-eabi-gcc -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -mcpu=cortex-a9 -mfpu=vfpv3 -mfloat-abi=hard \
+    -Ips_baremetal/lib/include -c "$c" -o "$tmp/o.o" || { echo "lint: $c (arm-none-eabi-gcc)"; fail=1; }
 done
 
 step "GHDL analysis of pl/rtl with warnings as errors"
