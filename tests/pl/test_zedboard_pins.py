@@ -1,0 +1,46 @@
+# SPDX-License-Identifier: MIT
+"""bt_zed_top's pins and pl/constraints/zedboard.xdc agree; CAN0 and I2C0 reach Pmod JA through EMIO."""
+import re
+
+from blobtrack.rtl.ghdl import ROOT
+
+TOP = (ROOT / "pl/rtl/top/bt_zed_top.vhd").read_text()
+XDC = (ROOT / "pl/constraints/zedboard.xdc").read_text()
+# Pmod JA of the ZedBoard (bank 13, 3.3 V): pin number -> package pin
+PMOD_JA = {1: "Y11", 2: "AA11", 3: "Y10", 4: "AA9", 7: "AB11", 8: "AB10", 9: "AB9", 10: "AA8"}
+
+
+def top_ports() -> dict[str, str]:
+    entity = TOP[TOP.index("entity bt_zed_top is"):TOP.index("end entity;")]
+    ports = entity[entity.index("port ("):]
+    out = {}
+    for names, mode in re.findall(r"^\s*([\w, ]+?)\s*:\s*(in|out|inout)\s", ports, re.MULTILINE):
+        for n in names.split(","):
+            out[n.strip()] = mode
+    return out
+
+
+def constrained() -> dict[str, str]:
+    pins = {}
+    for pin, port in re.findall(r"PACKAGE_PIN\s+(\w+)[^}]*\}\s*\[get_ports\s+\{?(\w+(?:\[\d+\])?)\}?\]", XDC):
+        assert port not in pins, f"{port} constrained twice"
+        pins[port] = pin
+    return pins
+
+
+def test_every_pl_pin_is_constrained_and_nothing_else():
+    pins = constrained()
+    pl_ports = {p for p in top_ports() if not p.startswith(("DDR_", "FIXED_IO_"))}  # PS pins need no LOC
+    bases = {re.sub(r"\[\d+\]$", "", p) for p in pins}
+    assert pl_ports == bases, (pl_ports ^ bases)
+    assert len(set(pins.values())) == len(pins), "two ports on one package pin"
+
+
+def test_can_and_i2c_go_through_emio_to_pmod_ja():
+    pins, ports = constrained(), top_ports()
+    assert (ports["can_tx"], ports["can_rx"], ports["i2c_scl"], ports["i2c_sda"]) == ("out", "in", "inout", "inout")
+    assert pins["can_tx"] == PMOD_JA[1] and pins["can_rx"] == PMOD_JA[2]
+    assert pins["i2c_scl"] == PMOD_JA[7] and pins["i2c_sda"] == PMOD_JA[8]
+    for sig in ("EMIOCAN0PHYTX => can_tx", "EMIOCAN0PHYRX => can_rx", "IO => i2c_scl", "IO => i2c_sda"):
+        assert sig in TOP, sig
+    assert re.search(r"PULLUP true\}\s*\[get_ports i2c_scl\]", XDC)
