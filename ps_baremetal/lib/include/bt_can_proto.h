@@ -1,0 +1,65 @@
+/* SPDX-License-Identifier: MIT
+ * bt_can_proto: the CAN messages of proto/blobtrack.dbc (the source; tests decode every frame
+ * this code encodes with cantools, and encode with cantools what this code decodes).
+ * Standard 11-bit identifiers, Intel (little-endian) bit order. Portable C11.
+ */
+#ifndef BT_CAN_PROTO_H
+#define BT_CAN_PROTO_H
+
+#include <stdint.h>
+
+#include "bt_config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    uint32_t id;       /* 11-bit identifier */
+    uint8_t dlc;       /* 0..8 */
+    uint8_t data[8];
+} bt_can_frame;
+
+typedef struct {
+    uint32_t robot;            /* 0..BT_MAX_ROBOTS-1: identifier base + robot */
+    double x_um, y_um;         /* saturated to +-524288 um, 0.25 um steps */
+    double angle_deg;          /* any value: sent modulo 360 in 0.1 degree steps */
+    uint32_t counter;          /* sent modulo 32 */
+    uint32_t lost, initialising, corrected;  /* 0 or 1 */
+} bt_can_pose;
+
+typedef struct {
+    uint32_t frame;            /* sent modulo 65536 */
+    uint32_t flags;            /* 7 bits */
+    uint32_t regions;          /* saturated at 255 */
+    uint32_t latency;          /* clocks, saturated at 2^24 - 1 */
+    uint32_t fifo_dropped;     /* saturated at 255 */
+} bt_can_frame_status;
+
+enum {
+    BT_CMD_SET_THRESHOLD = 1, BT_CMD_SET_MIN_COUNT = 2, BT_CMD_SET_MAX_COUNT = 3, BT_CMD_SET_ROI_START = 4,
+    BT_CMD_SET_ROI_END = 5, BT_CMD_SET_ROBOTS = 6, BT_CMD_REINIT = 7, BT_CMD_STATUS = 8, BT_CMD_SET_WEIGHT = 9
+};
+enum { BT_REPLY_OK = 0, BT_REPLY_UNKNOWN = 1, BT_REPLY_RANGE = 2, BT_REPLY_LENGTH = 3 };
+
+/* What a received command asks of the application besides the configuration it changed. */
+typedef struct {
+    int reinit;                /* re-initialise tracking */
+    int status;                /* send a FRAME_STATUS now */
+    int config_changed;        /* the IP's registers need writing */
+} bt_can_actions;
+
+void bt_can_pose_encode(uint32_t base_id, const bt_can_pose *p, bt_can_frame *f);
+/* 0, or -1 when the frame is not a pose of this base (wrong identifier or DLC) */
+int bt_can_pose_decode(uint32_t base_id, const bt_can_frame *f, bt_can_pose *p);
+void bt_can_status_encode(const bt_can_frame_status *s, bt_can_frame *f);
+
+/* Handle a frame received on the bus. Returns 1 and fills *reply when it was a COMMAND (every
+ * command gets a reply; an invalid one changes nothing), 0 when the frame is not for the tracker
+ * (count it as unknown). */
+int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *reply, bt_can_actions *act);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,26 @@
+/* SPDX-License-Identifier: MIT
+ * bt_optics: barrel-distortion correction of a position (thesis eq. 5.6-5.8) and the scale
+ * from pixels to micrometres. Portable C11.
+ */
+#ifndef BT_OPTICS_H
+#define BT_OPTICS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    double cx, cy;     /* centre of distortion c, pixels */
+    double k;          /* distortion parameter, 1/pixel^2 (0: no correction) */
+    double pitch_um;   /* micrometres per pixel */
+} bt_optics;
+
+/* p_u = (p_d - c)(1 + k r_d^2) + c with r_d = |p_d - c| (eq. 5.8): undistorted pixel coordinates */
+void bt_optics_undistort(const bt_optics *o, double xd, double yd, double *xu, double *yu);
+/* pixels to micrometres, with the origin kept at pixel (0, 0) */
+double bt_optics_um(const bt_optics *o, double px);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

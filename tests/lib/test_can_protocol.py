@@ -1,0 +1,152 @@
+# SPDX-License-Identifier: MIT
+"""The C CAN codec (bt_can_proto) against the DBC with cantools, and against a second decoder here."""
+import math
+
+import cantools
+import pytest
+from blobtrack import clib
+from blobtrack.rtl.ghdl import ROOT
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+DBC = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
+ffi, lib = clib.ffi_lib()
+BASE = 0x100
+
+
+def frame_bytes(f) -> bytes:
+    return bytes(f.data[0:f.dlc])
+
+
+def bits(data: bytes, start: int, length: int, signed=False) -> int:
+    """The second decoder: an Intel-order signal straight from the payload bits."""
+    v = int.from_bytes(data.ljust(8, b"\0"), "little") >> start & ((1 << length) - 1)
+    return v - (1 << length) if signed and v >> (length - 1) else v
+
+
+def c_pose(robot, x, y, angle, counter, lost, init, corr):
+    p = ffi.new("bt_can_pose *", {"robot": robot, "x_um": x, "y_um": y, "angle_deg": angle, "counter": counter,
+                                  "lost": lost, "initialising": init, "corrected": corr})
+    f = ffi.new("bt_can_frame *")
+    lib.bt_can_pose_encode(BASE, p, f)
+    return f
+
+
+UM = st.floats(min_value=-524288.0, max_value=524287.75, allow_nan=False)
+
+
+@settings(max_examples=400, deadline=None)
+@given(robot=st.integers(0, 15), x=UM, y=UM, angle=st.floats(-1e4, 1e4, allow_nan=False),
+       counter=st.integers(0, 2**32 - 1), lost=st.integers(0, 1), init=st.integers(0, 1), corr=st.integers(0, 1))
+def test_pose_encoded_in_c_decodes_with_cantools_and_the_second_decoder(robot, x, y, angle, counter, lost, init, corr):
+    f = c_pose(robot, x, y, angle, counter, lost, init, corr)
+    assert f.id == BASE + robot and f.dlc == 8
+    msg = DBC.get_message_by_frame_id(f.id)
+    assert msg.name == f"POSE_{robot}"
+    d = msg.decode(frame_bytes(f))
+    assert d["x"] == pytest.approx(x, abs=0.125) and d["y"] == pytest.approx(y, abs=0.125)
+    want_angle = round((angle % 360.0) / 0.1) % 3600 * 0.1
+    assert d["angle"] == pytest.approx(want_angle, abs=1e-6)
+    assert (d["counter"], d["lost"], d["initialising"], d["corrected"]) == (counter % 32, lost, init, corr)
+    raw = frame_bytes(f)
+    assert bits(raw, 0, 22, True) * 0.25 == d["x"] and bits(raw, 22, 22, True) * 0.25 == d["y"]
+    assert bits(raw, 44, 12) == round(d["angle"] / 0.1) and bits(raw, 56, 5) == counter % 32
+    # and the C decoder reads back what it wrote
+    back = ffi.new("bt_can_pose *")
+    assert lib.bt_can_pose_decode(BASE, f, back) == 0
+    assert (back.x_um, back.y_um, back.counter) == (d["x"], d["y"], counter % 32)
+
+
+@pytest.mark.parametrize("x", [-1e9, -524288.0, 524287.75, 1e9, math.nan])
+def test_pose_limits_saturate(x):
+    d = DBC.decode_message(BASE, frame_bytes(c_pose(0, x, 0, 0, 0, 0, 0, 0)))
+    want = 0 if math.isnan(x) else min(max(x, -524288.0), 524287.75)
+    assert d["x"] == want
+
+
+@settings(max_examples=300, deadline=None)
+@given(frame=st.integers(0, 2**32 - 1), flags=st.integers(0, 127), regions=st.integers(0, 2**32 - 1),
+       latency=st.integers(0, 2**32 - 1), dropped=st.integers(0, 2**32 - 1))
+def test_frame_status_encoded_in_c_decodes_with_cantools(frame, flags, regions, latency, dropped):
+    s = ffi.new("bt_can_frame_status *", {"frame": frame, "flags": flags, "regions": regions, "latency": latency,
+                                          "fifo_dropped": dropped})
+    f = ffi.new("bt_can_frame *")
+    lib.bt_can_status_encode(s, f)
+    d = DBC.decode_message(f.id, frame_bytes(f))
+    assert d == {"frame": frame % 65536, "flags": flags, "regions": min(regions, 255),
+                 "latency": min(latency, 2**24 - 1), "fifo_dropped": min(dropped, 255)}
+    assert bits(frame_bytes(f), 32, 24) == min(latency, 2**24 - 1)
+
+
+def send(cfg, frame_id, data: bytes, dlc=None):
+    rx = ffi.new("bt_can_frame *", {"id": frame_id, "dlc": len(data) if dlc is None else dlc})
+    for i, b in enumerate(data[:8]):
+        rx.data[i] = b
+    reply = ffi.new("bt_can_frame *")
+    act = ffi.new("bt_can_actions *")
+    handled = lib.bt_can_command(cfg, rx, reply, act)
+    return handled, (DBC.decode_message(reply.id, frame_bytes(reply)) if handled else None), act
+
+
+def fresh_config():
+    cfg = ffi.new("bt_config *")
+    lib.bt_config_defaults(cfg)
+    return cfg
+
+
+def snapshot(cfg):
+    return bytes(ffi.buffer(cfg))
+
+
+COMMANDS = {
+    1: ("threshold", st.integers(0, 255), lambda c: c.threshold),
+    2: ("min_count", st.integers(1, 2**32 - 1), lambda c: c.min_count),
+    3: ("max_count", st.integers(1, 2**32 - 1), lambda c: c.max_count),
+    6: ("robots", st.integers(0, 255), lambda c: c.robots),
+    9: ("weight_offset", st.integers(0, 255), lambda c: c.weight_offset),
+}
+
+
+@settings(max_examples=400, deadline=None)
+@given(cmd=st.sampled_from(sorted(COMMANDS)), data=st.data())
+def test_commands_encoded_with_cantools_take_effect_or_change_nothing(cmd, data):
+    name, values, get = COMMANDS[cmd]
+    value = data.draw(values)
+    cfg = fresh_config()
+    before = snapshot(cfg)
+    payload = DBC.encode_message("COMMAND", {"cmd": cmd, name: value}, strict=False)  # a host may send anything
+    handled, reply, act = send(cfg, 0x080, payload)
+    assert handled == 1 and reply["reply_cmd"] == cmd
+    valid = {1: value <= 255, 2: value <= 0xFFFFFFFF, 3: True, 6: 1 <= value <= 16, 9: value <= 1}[cmd]
+    if valid:
+        assert reply["result"] == 0 and get(cfg) == value and reply["value"] == value and act.config_changed
+    else:
+        assert reply["result"] == 2 and snapshot(cfg) == before and not act.config_changed
+
+
+def test_roi_reinit_status_and_malformed_commands():
+    cfg = fresh_config()
+    _, r, _ = send(cfg, 0x080, DBC.encode_message("COMMAND", {"cmd": 4, "roi_x0": 10, "roi_y0": 20}))
+    assert r["result"] == 0 and (cfg.roi_x0, cfg.roi_y0) == (10, 20) and r["value"] == 10 | 20 << 16
+    _, r, _ = send(cfg, 0x080, DBC.encode_message("COMMAND", {"cmd": 5, "roi_x1": 5, "roi_y1": 500}, strict=False))
+    assert r["result"] == 2 and (cfg.roi_x1, cfg.roi_y1) == (65535, 65535)  # x1 < x0: refused
+    _, r, act = send(cfg, 0x080, bytes([7]))
+    assert r["result"] == 0 and act.reinit
+    _, r, act = send(cfg, 0x080, bytes([8]))
+    assert r["result"] == 0 and act.status
+    before = snapshot(cfg)
+    for data, result in ((bytes([200, 1, 2]), 1), (bytes([0]), 1), (bytes([2, 1]), 3), (b"", 3)):
+        handled, r, _ = send(cfg, 0x080, data)
+        assert handled and r["result"] == result, (data, r)
+    assert snapshot(cfg) == before
+    handled, r, _ = send(cfg, 0x123, bytes(8))  # not a command: the application counts it as unknown
+    assert handled == 0 and snapshot(cfg) == before
+
+
+def test_dbc_layout_is_the_one_the_docs_promise():
+    pose = DBC.get_message_by_name("POSE_0")
+    assert pose.frame_id == BASE and pose.length == 8
+    assert {s.name: (s.start, s.length, s.is_signed, s.scale) for s in pose.signals}["x"] == (0, 22, True, 0.25)
+    assert [m.frame_id for m in DBC.messages if m.name.startswith("POSE_")] == list(range(BASE, BASE + 16))
+    assert DBC.get_message_by_name("COMMAND").frame_id == 0x080 and DBC.get_message_by_name("REPLY").frame_id == 0x081
+    assert DBC.get_message_by_name("FRAME_STATUS").frame_id == 0x120
