@@ -4,7 +4,7 @@ VENV  := .venv
 PY    := $(VENV)/bin/python
 STAMP := build/.setup-stamp
 APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
-                device-tree-compiler cppcheck make python3-venv python3-dev g++
+                device-tree-compiler cppcheck valgrind make python3-venv python3-dev g++
 PYTEST_ARGS ?=
 JOBS ?= 2
 

@@ -17,10 +17,48 @@ def machine() -> str:
     return f"{platform.node()}: {cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}"
 
 
+def lib_instructions(robots: int = 3, frames: int = 600) -> dict:
+    """Instructions (callgrind) the portable C library spends per region, per pose and per frame."""
+    import re
+    import shutil
+    import subprocess
+    import tempfile
+    from pathlib import Path
+
+    from . import clib
+
+    if shutil.which("valgrind") is None:
+        raise click.ClickException("valgrind is not installed (run `make setup`)")
+    with tempfile.TemporaryDirectory() as d:
+        d = Path(d)
+        exe = d / "bench"
+        subprocess.run(["gcc", "-std=c11", "-O2", "-g", f"-I{clib.LIB / 'include'}", *map(str, clib.SOURCES),
+                        str(clib.LIB / "bench/bt_lib_bench.c"), "-lm", "-o", str(exe)], check=True)
+        out = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={d / 'cg.out'}", str(exe),
+                              str(robots), str(frames)], check=True, capture_output=True, text=True).stdout
+        calls = dict(zip(("regions", "poses", "frames"), map(int, re.findall(r"\d+", out))))
+        ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", str(d / "cg.out")], check=True,
+                             capture_output=True, text=True).stdout
+    ir = {}
+    for line in ann.splitlines():
+        m = re.match(r"\s*([\d,]+) \([^)]*\)\s+\S*:(\w+)", line)
+        if m:
+            ir.setdefault(m.group(2), int(m.group(1).replace(",", "")))
+    return {"calls": calls, "region": ir.get("bt_region_derive", 0) / calls["regions"],
+            "undistort": ir.get("bt_optics_undistort", 0) / calls["regions"],
+            "track_frame": ir.get("bt_track_frame", 0) / calls["frames"],
+            "per_pose": ir.get("bt_track_frame", 0) / max(1, calls["poses"])}
+
+
 def run_bench(frames: int = 3, ghdl: bool = True) -> None:
     from .rtl import run_ghdl, run_verilator
 
     click.echo(f"machine: {machine()}")
+    for robots in (1, 3, 8):
+        r = lib_instructions(robots)
+        click.echo(f"C library on the host (gcc -O2, x86-64 instructions, callgrind), {robots} robots: "
+                   f"{r['region']:.0f} per region (bt_region_derive) + {r['undistort']:.0f} (bt_optics_undistort); "
+                   f"bt_track_frame {r['track_frame']:.0f} per frame = {r['per_pose']:.0f} per pose")
     scenes = [random_objects(s) for s in range(frames)] + [salt_pepper(s, 1023, 1024) for s in range(frames)]
     cfg = Config(threshold=100, weight="offset")
     imgs = [s.image for s in scenes]

@@ -198,3 +198,12 @@ def test_distortion_correction_is_equation_5_8(k):
         got.append((xu[0], yu[0]))
     assert np.allclose(got, undistort_numpy(pts, c, k), rtol=0, atol=1e-9)
     assert lib.bt_optics_um(o, 100.0) == pytest.approx(220.0)
+
+
+def test_the_instruction_benchmark_runs_and_counts():
+    """`blobtrack bench` prints these numbers; here only that the counting works (no timing)."""
+    from blobtrack.bench import lib_instructions
+
+    r = lib_instructions(robots=2, frames=50)
+    assert r["calls"]["frames"] == 50 and r["calls"]["poses"] >= 50
+    assert r["region"] > 100 and r["undistort"] > 0 and r["track_frame"] > 100
