@@ -8,11 +8,12 @@ APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libn
 PYTEST_ARGS ?=
 JOBS ?= 2
 
-.PHONY: setup demo test lint clean campaign bench help synth regs
+.PHONY: setup demo test lint clean campaign bench help synth regs firmware
 
 help:
 	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
 	@echo "make test   - run the whole test suite"
+	@echo "make firmware - the ZedBoard and QEMU ELFs (build/firmware/), with their section sizes"
 	@echo "make lint   - ruff, cppcheck, C headers with -Werror, GHDL analysis with warnings as errors"
 	@echo "make setup  - install Debian packages and the Python environment (idempotent)"
 
@@ -43,6 +44,9 @@ campaign: $(STAMP)
 
 bench: $(STAMP)
 	$(VENV)/bin/blobtrack bench
+
+firmware: $(STAMP)
+	$(MAKE) -C ps_baremetal OUT=$(CURDIR)/build/firmware
 
 regs: $(STAMP)
 	$(PY) -m blobtrack.regmap

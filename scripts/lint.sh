@@ -15,7 +15,8 @@ step "cppcheck (C and C++ sources)"
 mapfile -t csrc < <(git ls-files '*.c' '*.cpp' '*.h' | grep -v '^build/')
 if [ "${#csrc[@]}" -gt 0 ]; then
   cppcheck --enable=warning,performance,portability --error-exitcode=1 --inline-suppr -q \
-    --suppress=missingIncludeSystem "${csrc[@]}" || fail=1
+    --suppress=missingIncludeSystem -Ips_baremetal/include -Ips_baremetal/lib/include -Ips_baremetal/app/include \
+    -Ips_baremetal/platform/zynq "${csrc[@]}" || fail=1
 fi
 
 step "C headers: -std=c11 -Wall -Wextra -Werror (gcc, arm-none-eabi-gcc)"
@@ -30,12 +31,14 @@ for h in $(git ls-files 'ps_baremetal/*.h' 'linux_driver/*.h'); do
   done
 done
 
-step "portable C library: host gcc (-fanalyzer) and arm-none-eabi-gcc (Cortex-A9), -Werror"
-for c in $(git ls-files 'ps_baremetal/lib/source/*.c'); do
-  gcc -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -fanalyzer -Ips_baremetal/lib/include -c "$c" -o "$tmp/o.o" \
+step "portable C library and application: host gcc (-fanalyzer) and arm-none-eabi-gcc (Cortex-A9), -Werror"
+for c in $(git ls-files 'ps_baremetal/lib/source/*.c' 'ps_baremetal/app/source/*.c'); do
+  gcc -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -fanalyzer -Ips_baremetal/include -Ips_baremetal/lib/include \
+    -Ips_baremetal/app/include -c "$c" -o "$tmp/o.o" \
     || { echo "lint: $c (gcc)"; fail=1; }
   arm-none-eabi-gcc -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -mcpu=cortex-a9 -mfpu=vfpv3 -mfloat-abi=hard \
-    -Ips_baremetal/lib/include -c "$c" -o "$tmp/o.o" || { echo "lint: $c (arm-none-eabi-gcc)"; fail=1; }
+    -Ips_baremetal/include -Ips_baremetal/lib/include -Ips_baremetal/app/include -c "$c" -o "$tmp/o.o" \
+    || { echo "lint: $c (arm-none-eabi-gcc)"; fail=1; }
 done
 
 step "GHDL analysis of pl/rtl with warnings as errors"

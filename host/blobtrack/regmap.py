@@ -5,6 +5,7 @@
 """
 from __future__ import annotations
 
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -116,6 +117,8 @@ def outputs(reg_list, vhdl_dir: Path, c_dir: Path) -> dict[Path, str]:
         # (the hash covers the source path), so identical sources would not give identical files
         text = "\n".join(ln for ln in c.read_text().splitlines()
                          if not ln.startswith(("// Generated ", "// Register hash ")))
+        # C11 has no binary literals (0b... is a C2X feature / GCC extension): write them in hex
+        text = re.sub(r"\b0b([01]+)u\b", lambda m: f"0x{int(m.group(1), 2):X}u", text)
         # self-contained: the register structs use uint32_t
         text = text.replace("#define BT_REGS_REGS_H\n", "#define BT_REGS_REGS_H\n\n#include <stdint.h>\n", 1)
         files[c_dir / "bt_regs.h"] = f"// {HEADER}\n" + text + "\n"

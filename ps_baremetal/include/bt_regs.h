@@ -124,7 +124,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_ID_ADDR (4u * BT_REGS_ID_INDEX)
 // Attributes for the 'value' field in the 'id' register.
 #define BT_REGS_ID_VALUE_SHIFT (0u)
-#define BT_REGS_ID_VALUE_MASK (0b11111111111111111111111111111111u << 0u)
+#define BT_REGS_ID_VALUE_MASK (0xFFFFFFFFu << 0u)
 #define BT_REGS_ID_VALUE_MASK_INVERSE (~BT_REGS_ID_VALUE_MASK)
 
 // Address of the 'version' register.
@@ -133,15 +133,15 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_VERSION_ADDR (4u * BT_REGS_VERSION_INDEX)
 // Attributes for the 'patch' field in the 'version' register.
 #define BT_REGS_VERSION_PATCH_SHIFT (0u)
-#define BT_REGS_VERSION_PATCH_MASK (0b11111111u << 0u)
+#define BT_REGS_VERSION_PATCH_MASK (0xFFu << 0u)
 #define BT_REGS_VERSION_PATCH_MASK_INVERSE (~BT_REGS_VERSION_PATCH_MASK)
 // Attributes for the 'minor' field in the 'version' register.
 #define BT_REGS_VERSION_MINOR_SHIFT (8u)
-#define BT_REGS_VERSION_MINOR_MASK (0b11111111u << 8u)
+#define BT_REGS_VERSION_MINOR_MASK (0xFFu << 8u)
 #define BT_REGS_VERSION_MINOR_MASK_INVERSE (~BT_REGS_VERSION_MINOR_MASK)
 // Attributes for the 'major' field in the 'version' register.
 #define BT_REGS_VERSION_MAJOR_SHIFT (16u)
-#define BT_REGS_VERSION_MAJOR_MASK (0b11111111u << 16u)
+#define BT_REGS_VERSION_MAJOR_MASK (0xFFu << 16u)
 #define BT_REGS_VERSION_MAJOR_MASK_INVERSE (~BT_REGS_VERSION_MAJOR_MASK)
 
 // Address of the 'size' register.
@@ -150,11 +150,11 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_SIZE_ADDR (4u * BT_REGS_SIZE_INDEX)
 // Attributes for the 'max_width' field in the 'size' register.
 #define BT_REGS_SIZE_MAX_WIDTH_SHIFT (0u)
-#define BT_REGS_SIZE_MAX_WIDTH_MASK (0b1111111111111111u << 0u)
+#define BT_REGS_SIZE_MAX_WIDTH_MASK (0xFFFFu << 0u)
 #define BT_REGS_SIZE_MAX_WIDTH_MASK_INVERSE (~BT_REGS_SIZE_MAX_WIDTH_MASK)
 // Attributes for the 'max_height' field in the 'size' register.
 #define BT_REGS_SIZE_MAX_HEIGHT_SHIFT (16u)
-#define BT_REGS_SIZE_MAX_HEIGHT_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_SIZE_MAX_HEIGHT_MASK (0xFFFFu << 16u)
 #define BT_REGS_SIZE_MAX_HEIGHT_MASK_INVERSE (~BT_REGS_SIZE_MAX_HEIGHT_MASK)
 
 // Address of the 'control' register.
@@ -163,19 +163,19 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_CONTROL_ADDR (4u * BT_REGS_CONTROL_INDEX)
 // Attributes for the 'enable' field in the 'control' register.
 #define BT_REGS_CONTROL_ENABLE_SHIFT (0u)
-#define BT_REGS_CONTROL_ENABLE_MASK (0b1u << 0u)
+#define BT_REGS_CONTROL_ENABLE_MASK (0x1u << 0u)
 #define BT_REGS_CONTROL_ENABLE_MASK_INVERSE (~BT_REGS_CONTROL_ENABLE_MASK)
 // Attributes for the 'irq_region_enable' field in the 'control' register.
 #define BT_REGS_CONTROL_IRQ_REGION_ENABLE_SHIFT (1u)
-#define BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK (0b1u << 1u)
+#define BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK (0x1u << 1u)
 #define BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK_INVERSE (~BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK)
 // Attributes for the 'irq_frame_enable' field in the 'control' register.
 #define BT_REGS_CONTROL_IRQ_FRAME_ENABLE_SHIFT (2u)
-#define BT_REGS_CONTROL_IRQ_FRAME_ENABLE_MASK (0b1u << 2u)
+#define BT_REGS_CONTROL_IRQ_FRAME_ENABLE_MASK (0x1u << 2u)
 #define BT_REGS_CONTROL_IRQ_FRAME_ENABLE_MASK_INVERSE (~BT_REGS_CONTROL_IRQ_FRAME_ENABLE_MASK)
 // Attributes for the 'test_pattern' field in the 'control' register.
 #define BT_REGS_CONTROL_TEST_PATTERN_SHIFT (3u)
-#define BT_REGS_CONTROL_TEST_PATTERN_MASK (0b1u << 3u)
+#define BT_REGS_CONTROL_TEST_PATTERN_MASK (0x1u << 3u)
 #define BT_REGS_CONTROL_TEST_PATTERN_MASK_INVERSE (~BT_REGS_CONTROL_TEST_PATTERN_MASK)
 
 // Address of the 'command' register.
@@ -184,11 +184,11 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_COMMAND_ADDR (4u * BT_REGS_COMMAND_INDEX)
 // Attributes for the 'soft_reset' field in the 'command' register.
 #define BT_REGS_COMMAND_SOFT_RESET_SHIFT (0u)
-#define BT_REGS_COMMAND_SOFT_RESET_MASK (0b1u << 0u)
+#define BT_REGS_COMMAND_SOFT_RESET_MASK (0x1u << 0u)
 #define BT_REGS_COMMAND_SOFT_RESET_MASK_INVERSE (~BT_REGS_COMMAND_SOFT_RESET_MASK)
 // Attributes for the 'pop' field in the 'command' register.
 #define BT_REGS_COMMAND_POP_SHIFT (1u)
-#define BT_REGS_COMMAND_POP_MASK (0b1u << 1u)
+#define BT_REGS_COMMAND_POP_MASK (0x1u << 1u)
 #define BT_REGS_COMMAND_POP_MASK_INVERSE (~BT_REGS_COMMAND_POP_MASK)
 
 // Address of the 'threshold' register.
@@ -197,7 +197,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_THRESHOLD_ADDR (4u * BT_REGS_THRESHOLD_INDEX)
 // Attributes for the 'value' field in the 'threshold' register.
 #define BT_REGS_THRESHOLD_VALUE_SHIFT (0u)
-#define BT_REGS_THRESHOLD_VALUE_MASK (0b11111111u << 0u)
+#define BT_REGS_THRESHOLD_VALUE_MASK (0xFFu << 0u)
 #define BT_REGS_THRESHOLD_VALUE_MASK_INVERSE (~BT_REGS_THRESHOLD_VALUE_MASK)
 
 // Address of the 'weight_mode' register.
@@ -206,7 +206,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_WEIGHT_MODE_ADDR (4u * BT_REGS_WEIGHT_MODE_INDEX)
 // Attributes for the 'offset' field in the 'weight_mode' register.
 #define BT_REGS_WEIGHT_MODE_OFFSET_SHIFT (0u)
-#define BT_REGS_WEIGHT_MODE_OFFSET_MASK (0b1u << 0u)
+#define BT_REGS_WEIGHT_MODE_OFFSET_MASK (0x1u << 0u)
 #define BT_REGS_WEIGHT_MODE_OFFSET_MASK_INVERSE (~BT_REGS_WEIGHT_MODE_OFFSET_MASK)
 
 // Address of the 'min_count' register.
@@ -215,7 +215,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_MIN_COUNT_ADDR (4u * BT_REGS_MIN_COUNT_INDEX)
 // Attributes for the 'value' field in the 'min_count' register.
 #define BT_REGS_MIN_COUNT_VALUE_SHIFT (0u)
-#define BT_REGS_MIN_COUNT_VALUE_MASK (0b11111111111111111111111111111111u << 0u)
+#define BT_REGS_MIN_COUNT_VALUE_MASK (0xFFFFFFFFu << 0u)
 #define BT_REGS_MIN_COUNT_VALUE_MASK_INVERSE (~BT_REGS_MIN_COUNT_VALUE_MASK)
 
 // Address of the 'max_count' register.
@@ -224,7 +224,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_MAX_COUNT_ADDR (4u * BT_REGS_MAX_COUNT_INDEX)
 // Attributes for the 'value' field in the 'max_count' register.
 #define BT_REGS_MAX_COUNT_VALUE_SHIFT (0u)
-#define BT_REGS_MAX_COUNT_VALUE_MASK (0b11111111111111111111111111111111u << 0u)
+#define BT_REGS_MAX_COUNT_VALUE_MASK (0xFFFFFFFFu << 0u)
 #define BT_REGS_MAX_COUNT_VALUE_MASK_INVERSE (~BT_REGS_MAX_COUNT_VALUE_MASK)
 
 // Address of the 'roi_start' register.
@@ -233,11 +233,11 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_ROI_START_ADDR (4u * BT_REGS_ROI_START_INDEX)
 // Attributes for the 'x0' field in the 'roi_start' register.
 #define BT_REGS_ROI_START_X0_SHIFT (0u)
-#define BT_REGS_ROI_START_X0_MASK (0b1111111111111111u << 0u)
+#define BT_REGS_ROI_START_X0_MASK (0xFFFFu << 0u)
 #define BT_REGS_ROI_START_X0_MASK_INVERSE (~BT_REGS_ROI_START_X0_MASK)
 // Attributes for the 'y0' field in the 'roi_start' register.
 #define BT_REGS_ROI_START_Y0_SHIFT (16u)
-#define BT_REGS_ROI_START_Y0_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_ROI_START_Y0_MASK (0xFFFFu << 16u)
 #define BT_REGS_ROI_START_Y0_MASK_INVERSE (~BT_REGS_ROI_START_Y0_MASK)
 
 // Address of the 'roi_end' register.
@@ -246,11 +246,11 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_ROI_END_ADDR (4u * BT_REGS_ROI_END_INDEX)
 // Attributes for the 'x1' field in the 'roi_end' register.
 #define BT_REGS_ROI_END_X1_SHIFT (0u)
-#define BT_REGS_ROI_END_X1_MASK (0b1111111111111111u << 0u)
+#define BT_REGS_ROI_END_X1_MASK (0xFFFFu << 0u)
 #define BT_REGS_ROI_END_X1_MASK_INVERSE (~BT_REGS_ROI_END_X1_MASK)
 // Attributes for the 'y1' field in the 'roi_end' register.
 #define BT_REGS_ROI_END_Y1_SHIFT (16u)
-#define BT_REGS_ROI_END_Y1_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_ROI_END_Y1_MASK (0xFFFFu << 16u)
 #define BT_REGS_ROI_END_Y1_MASK_INVERSE (~BT_REGS_ROI_END_Y1_MASK)
 
 // Address of the 'status' register.
@@ -259,59 +259,59 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_STATUS_ADDR (4u * BT_REGS_STATUS_INDEX)
 // Attributes for the 'fifo_empty' field in the 'status' register.
 #define BT_REGS_STATUS_FIFO_EMPTY_SHIFT (0u)
-#define BT_REGS_STATUS_FIFO_EMPTY_MASK (0b1u << 0u)
+#define BT_REGS_STATUS_FIFO_EMPTY_MASK (0x1u << 0u)
 #define BT_REGS_STATUS_FIFO_EMPTY_MASK_INVERSE (~BT_REGS_STATUS_FIFO_EMPTY_MASK)
 // Attributes for the 'fifo_full' field in the 'status' register.
 #define BT_REGS_STATUS_FIFO_FULL_SHIFT (1u)
-#define BT_REGS_STATUS_FIFO_FULL_MASK (0b1u << 1u)
+#define BT_REGS_STATUS_FIFO_FULL_MASK (0x1u << 1u)
 #define BT_REGS_STATUS_FIFO_FULL_MASK_INVERSE (~BT_REGS_STATUS_FIFO_FULL_MASK)
 // Attributes for the 'frame_done' field in the 'status' register.
 #define BT_REGS_STATUS_FRAME_DONE_SHIFT (2u)
-#define BT_REGS_STATUS_FRAME_DONE_MASK (0b1u << 2u)
+#define BT_REGS_STATUS_FRAME_DONE_MASK (0x1u << 2u)
 #define BT_REGS_STATUS_FRAME_DONE_MASK_INVERSE (~BT_REGS_STATUS_FRAME_DONE_MASK)
 // Attributes for the 'pool_exhausted' field in the 'status' register.
 #define BT_REGS_STATUS_POOL_EXHAUSTED_SHIFT (3u)
-#define BT_REGS_STATUS_POOL_EXHAUSTED_MASK (0b1u << 3u)
+#define BT_REGS_STATUS_POOL_EXHAUSTED_MASK (0x1u << 3u)
 #define BT_REGS_STATUS_POOL_EXHAUSTED_MASK_INVERSE (~BT_REGS_STATUS_POOL_EXHAUSTED_MASK)
 // Attributes for the 'join_overflow' field in the 'status' register.
 #define BT_REGS_STATUS_JOIN_OVERFLOW_SHIFT (4u)
-#define BT_REGS_STATUS_JOIN_OVERFLOW_MASK (0b1u << 4u)
+#define BT_REGS_STATUS_JOIN_OVERFLOW_MASK (0x1u << 4u)
 #define BT_REGS_STATUS_JOIN_OVERFLOW_MASK_INVERSE (~BT_REGS_STATUS_JOIN_OVERFLOW_MASK)
 // Attributes for the 'too_large' field in the 'status' register.
 #define BT_REGS_STATUS_TOO_LARGE_SHIFT (5u)
-#define BT_REGS_STATUS_TOO_LARGE_MASK (0b1u << 5u)
+#define BT_REGS_STATUS_TOO_LARGE_MASK (0x1u << 5u)
 #define BT_REGS_STATUS_TOO_LARGE_MASK_INVERSE (~BT_REGS_STATUS_TOO_LARGE_MASK)
 // Attributes for the 'truncated' field in the 'status' register.
 #define BT_REGS_STATUS_TRUNCATED_SHIFT (6u)
-#define BT_REGS_STATUS_TRUNCATED_MASK (0b1u << 6u)
+#define BT_REGS_STATUS_TRUNCATED_MASK (0x1u << 6u)
 #define BT_REGS_STATUS_TRUNCATED_MASK_INVERSE (~BT_REGS_STATUS_TRUNCATED_MASK)
 // Attributes for the 'line_length' field in the 'status' register.
 #define BT_REGS_STATUS_LINE_LENGTH_SHIFT (7u)
-#define BT_REGS_STATUS_LINE_LENGTH_MASK (0b1u << 7u)
+#define BT_REGS_STATUS_LINE_LENGTH_MASK (0x1u << 7u)
 #define BT_REGS_STATUS_LINE_LENGTH_MASK_INVERSE (~BT_REGS_STATUS_LINE_LENGTH_MASK)
 // Attributes for the 'no_lines' field in the 'status' register.
 #define BT_REGS_STATUS_NO_LINES_SHIFT (8u)
-#define BT_REGS_STATUS_NO_LINES_MASK (0b1u << 8u)
+#define BT_REGS_STATUS_NO_LINES_MASK (0x1u << 8u)
 #define BT_REGS_STATUS_NO_LINES_MASK_INVERSE (~BT_REGS_STATUS_NO_LINES_MASK)
 // Attributes for the 'merged' field in the 'status' register.
 #define BT_REGS_STATUS_MERGED_SHIFT (9u)
-#define BT_REGS_STATUS_MERGED_MASK (0b1u << 9u)
+#define BT_REGS_STATUS_MERGED_MASK (0x1u << 9u)
 #define BT_REGS_STATUS_MERGED_MASK_INVERSE (~BT_REGS_STATUS_MERGED_MASK)
 // Attributes for the 'record_lost' field in the 'status' register.
 #define BT_REGS_STATUS_RECORD_LOST_SHIFT (10u)
-#define BT_REGS_STATUS_RECORD_LOST_MASK (0b1u << 10u)
+#define BT_REGS_STATUS_RECORD_LOST_MASK (0x1u << 10u)
 #define BT_REGS_STATUS_RECORD_LOST_MASK_INVERSE (~BT_REGS_STATUS_RECORD_LOST_MASK)
 // Attributes for the 'cam_overflow' field in the 'status' register.
 #define BT_REGS_STATUS_CAM_OVERFLOW_SHIFT (11u)
-#define BT_REGS_STATUS_CAM_OVERFLOW_MASK (0b1u << 11u)
+#define BT_REGS_STATUS_CAM_OVERFLOW_MASK (0x1u << 11u)
 #define BT_REGS_STATUS_CAM_OVERFLOW_MASK_INVERSE (~BT_REGS_STATUS_CAM_OVERFLOW_MASK)
 // Attributes for the 'reserved' field in the 'status' register.
 #define BT_REGS_STATUS_RESERVED_SHIFT (12u)
-#define BT_REGS_STATUS_RESERVED_MASK (0b1111u << 12u)
+#define BT_REGS_STATUS_RESERVED_MASK (0xFu << 12u)
 #define BT_REGS_STATUS_RESERVED_MASK_INVERSE (~BT_REGS_STATUS_RESERVED_MASK)
 // Attributes for the 'fifo_level' field in the 'status' register.
 #define BT_REGS_STATUS_FIFO_LEVEL_SHIFT (16u)
-#define BT_REGS_STATUS_FIFO_LEVEL_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_STATUS_FIFO_LEVEL_MASK (0xFFFFu << 16u)
 #define BT_REGS_STATUS_FIFO_LEVEL_MASK_INVERSE (~BT_REGS_STATUS_FIFO_LEVEL_MASK)
 
 // Address of the 'irq_status' register.
@@ -320,11 +320,11 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_IRQ_STATUS_ADDR (4u * BT_REGS_IRQ_STATUS_INDEX)
 // Attributes for the 'region_available' field in the 'irq_status' register.
 #define BT_REGS_IRQ_STATUS_REGION_AVAILABLE_SHIFT (0u)
-#define BT_REGS_IRQ_STATUS_REGION_AVAILABLE_MASK (0b1u << 0u)
+#define BT_REGS_IRQ_STATUS_REGION_AVAILABLE_MASK (0x1u << 0u)
 #define BT_REGS_IRQ_STATUS_REGION_AVAILABLE_MASK_INVERSE (~BT_REGS_IRQ_STATUS_REGION_AVAILABLE_MASK)
 // Attributes for the 'frame_done' field in the 'irq_status' register.
 #define BT_REGS_IRQ_STATUS_FRAME_DONE_SHIFT (1u)
-#define BT_REGS_IRQ_STATUS_FRAME_DONE_MASK (0b1u << 1u)
+#define BT_REGS_IRQ_STATUS_FRAME_DONE_MASK (0x1u << 1u)
 #define BT_REGS_IRQ_STATUS_FRAME_DONE_MASK_INVERSE (~BT_REGS_IRQ_STATUS_FRAME_DONE_MASK)
 
 // Address of the 'cycle_counter' register.
@@ -363,7 +363,7 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_CAMERA_FORMAT_ADDR (4u * BT_REGS_CAMERA_FORMAT_INDEX)
 // Attributes for the 'line_width' field in the 'camera_format' register.
 #define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_SHIFT (0u)
-#define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK (0b1111111111111111u << 0u)
+#define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK (0xFFFFu << 0u)
 #define BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK_INVERSE (~BT_REGS_CAMERA_FORMAT_LINE_WIDTH_MASK)
 
 // Address of the 'cam_fifo_lost' register.
@@ -382,19 +382,19 @@ typedef struct bt_regs_regs_t
 #define BT_REGS_RESULT_KIND_ADDR (4u * BT_REGS_RESULT_KIND_INDEX)
 // Attributes for the 'kind' field in the 'result_kind' register.
 #define BT_REGS_RESULT_KIND_KIND_SHIFT (0u)
-#define BT_REGS_RESULT_KIND_KIND_MASK (0b11u << 0u)
+#define BT_REGS_RESULT_KIND_KIND_MASK (0x3u << 0u)
 #define BT_REGS_RESULT_KIND_KIND_MASK_INVERSE (~BT_REGS_RESULT_KIND_KIND_MASK)
 // Attributes for the 'reserved' field in the 'result_kind' register.
 #define BT_REGS_RESULT_KIND_RESERVED_SHIFT (2u)
-#define BT_REGS_RESULT_KIND_RESERVED_MASK (0b111111u << 2u)
+#define BT_REGS_RESULT_KIND_RESERVED_MASK (0x3Fu << 2u)
 #define BT_REGS_RESULT_KIND_RESERVED_MASK_INVERSE (~BT_REGS_RESULT_KIND_RESERVED_MASK)
 // Attributes for the 'records_waiting' field in the 'result_kind' register.
 #define BT_REGS_RESULT_KIND_RECORDS_WAITING_SHIFT (8u)
-#define BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK (0b11111111u << 8u)
+#define BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK (0xFFu << 8u)
 #define BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK_INVERSE (~BT_REGS_RESULT_KIND_RECORDS_WAITING_MASK)
 // Attributes for the 'regions_waiting' field in the 'result_kind' register.
 #define BT_REGS_RESULT_KIND_REGIONS_WAITING_SHIFT (16u)
-#define BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK (0b1111111111111111u << 16u)
+#define BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK (0xFFFFu << 16u)
 #define BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK_INVERSE (~BT_REGS_RESULT_KIND_REGIONS_WAITING_MASK)
 
 // Address of the 'word' register within the 'result' register array (array_index < 36).

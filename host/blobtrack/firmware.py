@@ -1,0 +1,173 @@
+# SPDX-License-Identifier: MIT
+"""The bare-metal firmware on the host side: build it, record a scene for its QEMU replay source,
+run it in QEMU with UART1 on a TCP socket, and compute what it must answer with the same C library
+built for the host (docs/firmware.md)."""
+from __future__ import annotations
+
+import shutil
+import socket
+import struct
+import subprocess
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+
+from . import clib
+from .model import RAW_FEATURES, Config, run_frame
+from .rtl.ghdl import ROOT, SimulationError, build_dir
+
+REPLAY_ADDR = 0x0800_0000
+REPLAY_MAGIC = 0x594C5052  # 'RPLY'
+
+
+def build() -> dict[str, Path]:
+    """`make -C ps_baremetal`: the ZedBoard and the QEMU ELF (make decides what is stale)."""
+    out = build_dir() / "firmware"
+    res = subprocess.run(["make", "-s", "-C", str(ROOT / "ps_baremetal"), f"OUT={out}"], check=False,
+                         capture_output=True, text=True)
+    if res.returncode != 0:
+        raise SimulationError("firmware build failed: " + (res.stderr + res.stdout)[-3000:])
+    return {"zed": out / "zed/blobtrack.elf", "qemu": out / "qemu/blobtrack.elf"}
+
+
+def region_words(region: dict, frame: int, cycle: int = 0) -> list[int]:
+    words = []
+    for name in RAW_FEATURES:
+        v = int(region[name]) & (2**64 - 1)
+        words += [v & 0xFFFF_FFFF, v >> 32]
+    return [*words, cycle & 0xFFFF_FFFF, frame]
+
+
+def record_words(frame: int, width: int, height: int, regions: int, suppressed: int) -> list[int]:
+    """A frame record (layout: the register map's record_* constants) with plausible time stamps."""
+    from . import regs
+
+    w = [0] * (regs.RECORD_CYCLE_DONE_WORD + 1)
+    last = (width + 2) // 3 * height
+    w[regs.RECORD_FRAME_WORD] = frame
+    w[regs.RECORD_SIZE_WORD] = width | height << 16
+    w[regs.RECORD_REGIONS_WORD] = regions
+    w[regs.RECORD_SUPPRESSED_WORD] = suppressed
+    w[regs.RECORD_CYCLE_START_WORD] = 0
+    w[regs.RECORD_CYCLE_LAST_WORD] = last
+    w[regs.RECORD_CYCLE_DONE_WORD] = last + 200
+    return w
+
+
+def write_replay(path: Path, images: list[np.ndarray], cfg: Config) -> list[list[dict]]:
+    """The replay image of docs/firmware.md from the golden model's regions; returns them per frame."""
+    h, w = images[0].shape
+    out = [REPLAY_MAGIC, 1, w, h, len(images)]
+    per_frame = []
+    for k, img in enumerate(images):
+        res = run_frame(img, cfg)
+        items = [[1, *region_words(r, k)] for r in res.regions]
+        items.append([2, *record_words(k, w, h, len(res.regions), res.dropped)])
+        out.append(len(items))
+        for it in items:
+            out += it
+        per_frame.append(res.regions)
+    path.write_bytes(struct.pack(f"<{len(out)}I", *out))
+    return per_frame
+
+
+def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int) -> list[dict]:
+    """What the application must send: the same C library (built for the host) on the same regions
+    with the application's defaults (bt_config_defaults, the image size of the replay)."""
+    ffi, lib = clib.ffi_lib()
+    cfg = ffi.new("bt_config *")
+    lib.bt_config_defaults(cfg)
+    tc = ffi.new("bt_track_config *", {"robots": cfg.robots, "spacing_min": cfg.led_spacing_min,
+                                       "spacing_max": cfg.led_spacing_max, "lost_limit": cfg.lost_limit,
+                                       "roi_half": cfg.roi_half, "width": width, "height": height, "size_ratio": 0})
+    t = ffi.new("bt_tracker *")
+    assert lib.bt_track_init(t, tc) == 0
+    win, out = ffi.new("bt_window *"), ffi.new("bt_track_out *")
+    optics = ffi.new("bt_optics *", {"cx": width / 2, "cy": height / 2, "k": cfg.dist_k, "pitch_um": cfg.pixel_pitch_um})
+    xu, yu = ffi.new("double *"), ffi.new("double *")
+    poses = []
+    for k, regions in enumerate(regions_per_frame):
+        lib.bt_track_window(t, win)
+        pts = []
+        for r in regions[:64]:
+            d = clib.derive(r)
+            x, y = (d["wcog_x"], d["wcog_y"]) if d["has_wcog"] else (d["cog_x"], d["cog_y"])
+            lib.bt_optics_undistort(optics, x, y, xu, yu)
+            pts.append({"x": xu[0], "y": yu[0], "size": r["count"]})
+        arr = ffi.new("bt_track_point[]", pts or 1)
+        lib.bt_track_frame(t, win, arr, len(pts), out)
+        for i in range(out.n_poses):
+            p = out.pose[i]
+            deg = np.degrees(p.phi) % 360.0
+            poses.append({"frame": k, "robot": p.robot, "x_um": p.x * cfg.pixel_pitch_um,
+                          "y_um": p.y * cfg.pixel_pitch_um, "angle": deg, "counter": p.counter % 32,
+                          "lost": int(bool(p.status & 1)), "initialising": int(bool(p.status & 2))})
+    return poses
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextmanager
+def qemu(elf: Path, replay: Path | None = None, icount: bool = True, extra: list[str] | None = None):
+    """QEMU's xilinx-zynq-a9 running the ELF, UART1 on a TCP server socket; yields a pyserial port
+    (`socket://`), exactly as a terminal would talk to the board."""
+    import serial
+
+    if shutil.which("qemu-system-arm") is None:
+        raise SimulationError("qemu-system-arm is not installed (run `make setup`)")
+    port = free_port()
+    cmd = ["qemu-system-arm", "-M", "xilinx-zynq-a9", "-m", "1G", "-display", "none", "-monitor", "none",
+           "-serial", "null", "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on", "-kernel", str(elf)]
+    if icount:
+        cmd += ["-icount", "shift=0,sleep=off"]
+    if replay is not None:
+        cmd += ["-device", f"loader,file={replay},addr=0x{REPLAY_ADDR:08X},force-raw=on"]
+    proc = subprocess.Popen([*cmd, *(extra or [])], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        ser = None
+        for _ in range(200):
+            try:
+                ser = serial.serial_for_url(f"socket://127.0.0.1:{port}", timeout=0.2)
+                break
+            except serial.SerialException:
+                if proc.poll() is not None:
+                    raise SimulationError("qemu exited: " + proc.stdout.read().decode(errors="replace")) from None
+                time.sleep(0.05)
+        if ser is None:
+            raise SimulationError("qemu's serial port did not open")
+        yield ser
+        ser.close()
+    finally:
+        proc.kill()
+        proc.wait(timeout=10)
+
+
+class Lines:
+    """Lines from a serial port; bytes after the line that ended a wait are kept for the next one."""
+
+    def __init__(self, ser) -> None:
+        self.ser, self.buf = ser, b""
+
+    def until(self, predicate, timeout: float = 20.0) -> list[str]:
+        """Lines until predicate(line) holds for one (that line included)."""
+        lines, t0 = [], time.monotonic()
+        while time.monotonic() - t0 < timeout:
+            while b"\n" in self.buf:
+                line, self.buf = self.buf.split(b"\n", 1)
+                text = line.decode("ascii", errors="replace")
+                lines.append(text)
+                if predicate(text):
+                    return lines
+            self.buf += self.ser.read(4096)
+        raise SimulationError(f"timeout after {timeout} s; last lines: {lines[-5:]}")
+
+    def command(self, line: bytes, timeout: float = 20.0) -> list[str]:
+        """Send a console line; its reply up to and including OK or ERR."""
+        self.ser.write(line + b"\n")
+        return self.until(lambda s: s == "OK" or s.startswith("ERR "), timeout)

@@ -1,0 +1,41 @@
+/* SPDX-License-Identifier: MIT
+ * bt_platform: the small interface between the application (bt_app) and where it runs.
+ * One struct of operations per platform (ZedBoard, QEMU, Linux daemon, digital twin); the
+ * application calls nothing else that depends on the platform.
+ */
+#ifndef BT_PLATFORM_H
+#define BT_PLATFORM_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "bt_can_proto.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    void *ctx;
+    /* the BLOB IP's registers (byte offsets of bt_regs.h) */
+    uint32_t (*ip_read)(void *ctx, uint32_t offset);
+    void (*ip_write)(void *ctx, uint32_t offset, uint32_t value);
+    /* CAN: 0 when queued, -1 when the transmit queue is full (the application counts it) */
+    int (*can_send)(void *ctx, const bt_can_frame *f);
+    /* CAN: 1 and a frame, or 0 when none is waiting */
+    int (*can_recv)(void *ctx, bt_can_frame *f);
+    /* the CAN controller's state for the status report (may be NULL) */
+    void (*can_status)(void *ctx, uint32_t *tec, uint32_t *rec, uint32_t *errors, uint32_t *bus_off);
+    int (*can_set_bitrate)(void *ctx, uint32_t bitrate);
+    /* UART: received bytes (returns how many), and text to send (may drop when the ring is full:
+     * returns the bytes taken) */
+    size_t (*uart_read)(void *ctx, uint8_t *buf, size_t max);
+    size_t (*uart_write)(void *ctx, const char *text, size_t len);
+    /* a free-running time stamp in nanoseconds */
+    uint64_t (*time_ns)(void *ctx);
+} bt_platform;
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,219 @@
+/* SPDX-License-Identifier: MIT
+ * bt_app: see bt_app.h. Register offsets and fields come only from the generated bt_regs.h.
+ * Per frame: every region costs one bt_region_derive and one bt_optics_undistort; the record
+ * costs one bt_track_frame and one CAN frame per pose plus the frame status (docs/firmware.md
+ * states the worst case as a formula of regions and robots).
+ */
+#include "bt_app.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "bt_optics.h"
+#include "bt_region.h"
+#include "bt_regs.h"
+
+#define FIELD(v, reg) (((v) & BT_REGS_##reg##_MASK) >> BT_REGS_##reg##_SHIFT)
+
+static const double kRadToDeg = 57.29577951308232;
+
+static uint32_t rd(bt_app *a, uint32_t off) { return a->plat->ip_read(a->plat->ctx, off); }
+static void wr(bt_app *a, uint32_t off, uint32_t v) { a->plat->ip_write(a->plat->ctx, off, v); }
+
+static void console_write(void *ctx, const char *text, size_t len) {
+    bt_app *a = ctx;
+    if (a->plat->uart_write(a->plat->ctx, text, len) < len) a->cnt.uart_overruns++;
+}
+
+static void can_send(bt_app *a, const bt_can_frame *f) {
+    if (a->plat->can_send(a->plat->ctx, f) == 0)
+        a->cnt.can_tx++;
+    else
+        a->cnt.can_tx_dropped++;
+}
+
+static void tracker_config(bt_app *a) {
+    const bt_track_config tc = {a->cfg.robots, a->cfg.led_spacing_min, a->cfg.led_spacing_max, a->cfg.lost_limit,
+                                a->cfg.roi_half, a->ip_width, a->ip_height, 0};
+    (void)bt_track_init(&a->trk, &tc); /* every value was range-checked by bt_config */
+}
+
+/* the window the tracker wants next into the IP's ROI registers, remembered with the time */
+static void write_window(bt_app *a) {
+    bt_window w;
+    bt_track_window(&a->trk, &w);
+    wr(a, BT_REGS_ROI_START_ADDR, w.x0 | w.y0 << 16);
+    wr(a, BT_REGS_ROI_END_ADDR, w.x1 | w.y1 << 16);
+    if (a->n_win == BT_APP_WINDOWS) {
+        memmove(&a->win[0], &a->win[1], sizeof a->win[0] * (BT_APP_WINDOWS - 1));
+        a->n_win--;
+    }
+    a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR);
+    a->win[a->n_win].w = w;
+    a->n_win++;
+}
+
+/* the window a frame that started at cycle_start was captured with */
+static bt_window window_of(const bt_app *a, uint32_t cycle_start) {
+    bt_window w = {0, 0, a->ip_width - 1, a->ip_height - 1, -1};
+    for (int i = 0; i < a->n_win; i++)
+        if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = a->win[i].w; /* written before it started */
+    return w;
+}
+
+void bt_app_apply_config(bt_app *a) {
+    const bt_config *c = &a->cfg;
+    wr(a, BT_REGS_THRESHOLD_ADDR, c->threshold);
+    wr(a, BT_REGS_WEIGHT_MODE_ADDR, c->weight_offset);
+    wr(a, BT_REGS_MAX_COUNT_ADDR, 0xFFFFFFFFu); /* min and max clamp each other: widen first */
+    wr(a, BT_REGS_MIN_COUNT_ADDR, c->min_count);
+    wr(a, BT_REGS_MAX_COUNT_ADDR, c->max_count);
+    wr(a, BT_REGS_CAMERA_FORMAT_ADDR, c->line_width);
+    if (a->plat->can_set_bitrate) (void)a->plat->can_set_bitrate(a->plat->ctx, c->can_bitrate);
+    write_window(a);
+}
+
+bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_width, uint32_t image_height) {
+    memset(a, 0, sizeof *a);
+    a->plat = plat;
+    bt_config_defaults(&a->cfg);
+    bt_console_init(&a->con, &a->cfg, &a->cnt, console_write, a, "0.2.0");
+    if (rd(a, BT_REGS_ID_ADDR) != 0x424C4F42u) return BT_APP_NO_IP;
+    if (FIELD(rd(a, BT_REGS_VERSION_ADDR), VERSION_MAJOR) != 0) return BT_APP_VERSION;
+    const uint32_t size = rd(a, BT_REGS_SIZE_ADDR);
+    a->ip_width = FIELD(size, SIZE_MAX_WIDTH);
+    a->ip_height = FIELD(size, SIZE_MAX_HEIGHT);
+    if (image_width && image_width < a->ip_width) a->ip_width = image_width;
+    if (image_height && image_height < a->ip_height) a->ip_height = image_height;
+    a->cfg.dist_cx = a->ip_width / 2.0;
+    a->cfg.dist_cy = a->ip_height / 2.0;
+    a->cfg.roi_x1 = a->ip_width - 1;
+    a->cfg.roi_y1 = a->ip_height - 1;
+    tracker_config(a);
+    bt_app_apply_config(a);
+    wr(a, BT_REGS_CONTROL_ADDR, BT_REGS_CONTROL_ENABLE_MASK | BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK);
+    static const char banner[] = "blobtrack 0.2.0 ready\n";
+    console_write(a, banner, sizeof banner - 1);
+    return BT_APP_OK;
+}
+
+static void region(bt_app *a) {
+    uint32_t w[BT_REGION_WORDS];
+    for (uint32_t i = 0; i < BT_REGION_WORDS; i++) w[i] = rd(a, BT_REGS_RESULT_WORD_ADDR(i));
+    const uint32_t frame = rd(a, BT_REGS_RESULT_WORD_ADDR(BT_REGS_REGION_FRAME_WORD));
+    bt_region_raw raw;
+    bt_region_derived d;
+    a->cnt.regions++;
+    if (bt_region_from_words(w, &raw) != BT_REGION_OK || bt_region_derive(&raw, &d) != BT_REGION_OK) return;
+    if (frame != a->pts_frame) a->n_pts = 0, a->pts_frame = frame; /* a frame whose record was lost */
+    bt_console_region(&a->con, frame, raw.count, d.cog_x, d.cog_y);
+    if (a->n_pts == BT_APP_POINTS) return;
+    const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
+    bt_track_point *p = &a->pts[a->n_pts++];
+    const double cx = d.has_wcog ? d.wcog_x : d.cog_x, cy = d.has_wcog ? d.wcog_y : d.cog_y;
+    bt_optics_undistort(&o, cx, cy, &p->x, &p->y);
+    p->size = (double)raw.count;
+}
+
+static void record(bt_app *a) {
+    uint32_t w[BT_REGS_RECORD_CYCLE_DONE_WORD + 1] = {0};
+    for (uint32_t i = 0; i <= BT_REGS_RECORD_CYCLE_DONE_WORD; i++) w[i] = rd(a, BT_REGS_RESULT_WORD_ADDR(i));
+    const uint32_t frame = w[BT_REGS_RECORD_FRAME_WORD], flags = w[BT_REGS_RECORD_FLAGS_WORD];
+    a->cnt.frames++;
+    a->cnt.fifo_dropped += w[BT_REGS_RECORD_FIFO_DROPPED_WORD];
+    if (flags) a->cnt.frames_flagged++;
+    if (frame != a->pts_frame) a->n_pts = 0; /* no region of this frame arrived */
+    const uint32_t latency = w[BT_REGS_RECORD_CYCLE_DONE_WORD] - w[BT_REGS_RECORD_CYCLE_LAST_WORD];
+    bt_can_frame f;
+    const bt_can_frame_status s = {frame, flags, w[BT_REGS_RECORD_REGIONS_WORD], latency,
+                                   w[BT_REGS_RECORD_FIFO_DROPPED_WORD]};
+    bt_can_status_encode(&s, &f);
+    can_send(a, &f);
+    bt_console_frame(&a->con, frame, flags, w[BT_REGS_RECORD_REGIONS_WORD], latency);
+    /* a flagged frame (overflow, malformed) may have wrong regions: it is reported, not tracked */
+    if (!(flags & ((1u << BT_REGS_RECORD_FLAG_POOL_EXHAUSTED_BIT) | (1u << BT_REGS_RECORD_FLAG_JOIN_OVERFLOW_BIT)))) {
+        const bt_window used = window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
+        bt_track_out out;
+        const uint32_t reinits = a->trk.reinits;
+        if (bt_track_frame(&a->trk, &used, a->pts, a->n_pts, &out) == BT_TRACK_OK) {
+            a->cnt.reinits += a->trk.reinits - reinits;
+            for (int i = 0; i < out.n_poses; i++) {
+                const bt_pose *p = &out.pose[i];
+                const double x_um = p->x * a->cfg.pixel_pitch_um, y_um = p->y * a->cfg.pixel_pitch_um;
+                double deg = p->phi * kRadToDeg;
+                if (deg < 0) deg += 360.0;
+                const uint32_t corrected = a->cfg.dist_k != 0;
+                const bt_can_pose cp = {(uint32_t)p->robot, x_um, y_um, deg, p->counter, (p->status & BT_POSE_LOST) != 0,
+                                        (p->status & BT_POSE_INIT) != 0, corrected};
+                bt_can_pose_encode(a->cfg.can_base_id, &cp, &f);
+                can_send(a, &f);
+                bt_pose q = *p;
+                q.status |= corrected ? BT_POSE_CORRECTED : 0;
+                bt_console_pose(&a->con, &q, x_um, y_um, deg);
+                a->cnt.poses++;
+            }
+        }
+        write_window(a);
+    }
+    a->n_pts = 0;
+    a->pts_frame = frame + 1;
+}
+
+int bt_app_on_ip_irq(bt_app *a, int max_items) {
+    int n = 0;
+    while (max_items <= 0 || n < max_items) {
+        const uint32_t kind = FIELD(rd(a, BT_REGS_RESULT_KIND_ADDR), RESULT_KIND_KIND);
+        if (kind == BT_REGS_RESULT_KIND_REGION)
+            region(a);
+        else if (kind == BT_REGS_RESULT_KIND_FRAME)
+            record(a);
+        else
+            break;
+        wr(a, BT_REGS_COMMAND_ADDR, BT_REGS_COMMAND_POP_MASK);
+        n++;
+    }
+    a->cnt.records_lost = rd(a, BT_REGS_RECORDS_LOST_ADDR);
+    a->cnt.cam_lost = rd(a, BT_REGS_CAM_FIFO_LOST_ADDR);
+    return n;
+}
+
+void bt_app_poll(bt_app *a) {
+    uint8_t buf[64];
+    size_t n;
+    while ((n = a->plat->uart_read(a->plat->ctx, buf, sizeof buf)) > 0) bt_console_input(&a->con, buf, n);
+    bt_can_frame rx, reply;
+    while (a->plat->can_recv(a->plat->ctx, &rx) == 1) {
+        bt_can_actions act;
+        a->cnt.can_rx++;
+        if (!bt_can_command(&a->cfg, &rx, &reply, &act)) {
+            a->cnt.can_unknown++;
+            continue;
+        }
+        can_send(a, &reply);
+        if (act.config_changed) a->con.config_changed = 1;
+        if (act.reinit) a->con.reinit_request = 1;
+        if (act.status) {
+            const bt_can_frame_status s = {rd(a, BT_REGS_FRAME_COUNTER_ADDR), 0, rd(a, BT_REGS_LAST_FRAME_REGIONS_ADDR),
+                                           rd(a, BT_REGS_CYCLE_FRAME_END_ADDR) - rd(a, BT_REGS_CYCLE_FRAME_START_ADDR),
+                                           rd(a, BT_REGS_FIFO_DROPPED_ADDR)};
+            bt_can_status_encode(&s, &reply);
+            can_send(a, &reply);
+        }
+    }
+    if (a->plat->can_status)
+        a->plat->can_status(a->plat->ctx, &a->cnt.tec, &a->cnt.rec, &a->cnt.can_errors, &a->cnt.can_bus_off);
+    if (a->con.config_changed) {
+        a->con.config_changed = 0;
+        const uint32_t robots = a->trk.cfg.robots;
+        if (robots != a->cfg.robots || a->trk.cfg.spacing_min != a->cfg.led_spacing_min ||
+            a->trk.cfg.spacing_max != a->cfg.led_spacing_max || a->trk.cfg.lost_limit != a->cfg.lost_limit ||
+            a->trk.cfg.roi_half != a->cfg.roi_half)
+            tracker_config(a); /* tracking parameters changed: start again from a full frame */
+        bt_app_apply_config(a);
+    }
+    if (a->con.reinit_request) {
+        a->con.reinit_request = 0;
+        bt_track_reinit(&a->trk);
+        write_window(a);
+    }
+}

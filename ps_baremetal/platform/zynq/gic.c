@@ -1,0 +1,58 @@
+/* SPDX-License-Identifier: MIT
+ * GIC (PL390) distributor and CPU interface of the Cortex-A9 MPCore, and the IRQ dispatch. */
+#include "zynq.h"
+
+enum { N_IRQ = 96 };
+static struct {
+    bt_irq_fn fn;
+    void *ctx;
+} handlers[N_IRQ];
+static uint32_t spurious;
+
+void gic_init(void) {
+    REG32(ZYNQ_GIC_DIST + 0x000) = 0; /* distributor off while configuring */
+    for (unsigned id = 32; id < N_IRQ; id += 4) {
+        REG32(ZYNQ_GIC_DIST + 0x800 + id) = 0x01010101u; /* SPIs to CPU 0 */
+        REG32(ZYNQ_GIC_DIST + 0x400 + id) = 0xA0A0A0A0u; /* priority */
+    }
+    for (unsigned id = 0; id < 32; id += 4) REG32(ZYNQ_GIC_DIST + 0x400 + id) = 0xA0A0A0A0u;
+    for (unsigned i = 0; i < N_IRQ / 32; i++) REG32(ZYNQ_GIC_DIST + 0x180 + 4 * i) = 0xFFFFFFFFu; /* all off */
+    REG32(ZYNQ_GIC_DIST + 0x000) = 1;
+    REG32(ZYNQ_GIC_CPU + 0x004) = 0xF0; /* priority mask */
+    REG32(ZYNQ_GIC_CPU + 0x000) = 1;
+}
+
+void gic_attach(unsigned id, bt_irq_fn fn, void *ctx) {
+    if (id < N_IRQ) handlers[id].fn = fn, handlers[id].ctx = ctx;
+}
+
+void gic_enable(unsigned id, int on) {
+    if (id < N_IRQ) REG32(ZYNQ_GIC_DIST + (on ? 0x100 : 0x180) + 4 * (id / 32)) = 1u << (id % 32);
+}
+
+void gic_pend(unsigned id) {
+    if (id < N_IRQ) REG32(ZYNQ_GIC_DIST + 0x200 + 4 * (id / 32)) = 1u << (id % 32);
+}
+
+void bt_irq_dispatch(void);
+void bt_irq_dispatch(void) {
+    const uint32_t iar = REG32(ZYNQ_GIC_CPU + 0x00C);
+    const unsigned id = iar & 0x3FFu;
+    if (id < N_IRQ && handlers[id].fn)
+        handlers[id].fn(handlers[id].ctx);
+    else
+        spurious++;
+    if (id < 1020) REG32(ZYNQ_GIC_CPU + 0x010) = iar;
+}
+
+void irq_on(void) { __asm__ volatile("cpsie i" ::: "memory"); }
+
+uint32_t irq_save(void) {
+    uint32_t cpsr;
+    __asm__ volatile("mrs %0, cpsr\n cpsid i" : "=r"(cpsr)::"memory");
+    return cpsr;
+}
+
+void irq_restore(uint32_t s) {
+    if (!(s & 0x80u)) __asm__ volatile("cpsie i" ::: "memory");
+}

@@ -1,0 +1,140 @@
+/* SPDX-License-Identifier: MIT
+ * ip_replay (QEMU build only): QEMU has no model of the BLOB IP, so this stands in for its
+ * register block. It presents recorded regions and frame records (written by the host from the
+ * golden model, loaded into RAM with -device loader) with the register semantics of the real
+ * IP (docs/registers.md): result_kind / result[] / command.pop, frame counter, cycle counter,
+ * control and configuration registers that read back what was written. A frame is released
+ * every BT_REPLAY_PERIOD_US (private timer), its records' time stamps taken from the global
+ * timer at release; the IP's level interrupt 61 is raised by setting it pending in the GIC
+ * distributor while the window holds an item and control enables it. The replay waits for the
+ * first byte on the console, so a test can switch streams on before the first frame.
+ * Replay image: u32 'RPLY', version 1, width, height, frames; then per frame its item count
+ * and the items: a kind word (1 region, 2 record) and 36 (region) or 11 (record) words. */
+#include "zynq.h"
+
+#include "bt_regs.h"
+
+#ifndef BT_REPLAY_ADDR
+#define BT_REPLAY_ADDR 0x08000000u
+#endif
+#ifndef BT_REPLAY_PERIOD_US
+#define BT_REPLAY_PERIOD_US 4000u
+#endif
+
+enum { MAX_ITEMS = 4096, REGION_W = 36, RECORD_W = 11 };
+
+static struct {
+    const uint32_t *img;
+    uint32_t width, height, frames, next_frame;
+    const uint32_t *item[MAX_ITEMS]; /* released, not yet popped */
+    uint32_t released[MAX_ITEMS];    /* cycle counter at the release */
+    uint32_t head, tail, shown;      /* shown: 1 + the item whose record words are in rec_words */
+    const uint32_t *cursor;          /* the next frame in the image */
+    uint32_t regs[BT_REGS_NUM_REGS];
+    uint32_t frame_counter, rec_words[RECORD_W];
+    int started, bad;
+} rp;
+
+extern int bt_replay_console_seen; /* main.c: the first console byte has arrived */
+
+static uint32_t cycles(void) { return (uint32_t)(gtimer_now() * (100000000ull) / gtimer_hz); }
+
+static uint32_t kind(void);
+
+static void show_head(void) { /* a record's time stamps as the IP would take them: at its release */
+    if (rp.shown == rp.tail + 1) return;
+    rp.shown = rp.tail + 1;
+    const uint32_t *r = rp.item[rp.tail % MAX_ITEMS] + 1;
+    for (uint32_t i = 0; i < RECORD_W; i++) rp.rec_words[i] = r[i];
+    const uint32_t now = rp.released[rp.tail % MAX_ITEMS], done = r[BT_REGS_RECORD_CYCLE_DONE_WORD];
+    rp.rec_words[BT_REGS_RECORD_CYCLE_DONE_WORD] = now;
+    rp.rec_words[BT_REGS_RECORD_CYCLE_START_WORD] = now - (done - r[BT_REGS_RECORD_CYCLE_START_WORD]);
+    rp.rec_words[BT_REGS_RECORD_CYCLE_LAST_WORD] = now - (done - r[BT_REGS_RECORD_CYCLE_LAST_WORD]);
+}
+
+static uint32_t kind(void) {
+    if (rp.head == rp.tail) return BT_REGS_RESULT_KIND_NONE;
+    return rp.item[rp.tail % MAX_ITEMS][0] == 2 ? BT_REGS_RESULT_KIND_FRAME : BT_REGS_RESULT_KIND_REGION;
+}
+
+static void raise(void) {
+    const uint32_t ctl = rp.regs[BT_REGS_CONTROL_INDEX];
+    if (kind() != BT_REGS_RESULT_KIND_NONE && (ctl & BT_REGS_CONTROL_ENABLE_MASK) &&
+        (ctl & BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK))
+        gic_pend(IRQ_BLOB_RESULT);
+}
+
+static void release(void *ctx) {
+    (void)ctx;
+    if (!rp.started) {
+        if (!bt_replay_console_seen) return;
+        rp.started = 1;
+    }
+    if (rp.bad || rp.next_frame >= rp.frames || !(rp.regs[BT_REGS_CONTROL_INDEX] & BT_REGS_CONTROL_ENABLE_MASK)) {
+        raise();
+        return;
+    }
+    const uint32_t n = *rp.cursor++;
+    for (uint32_t i = 0; i < n; i++) {
+        const uint32_t *it = rp.cursor;
+        rp.cursor += 1 + (it[0] == 2 ? RECORD_W : REGION_W);
+        if (rp.head - rp.tail < MAX_ITEMS) {
+            rp.released[rp.head % MAX_ITEMS] = cycles();
+            rp.item[rp.head++ % MAX_ITEMS] = it;
+        }
+    }
+    rp.next_frame++;
+    raise();
+}
+
+void bt_ip_init(void);
+void bt_ip_init(void) {
+    rp.img = (const uint32_t *)BT_REPLAY_ADDR;
+    if (rp.img[0] != 0x594C5052u || rp.img[1] != 1u) { /* 'RPLY' */
+        rp.bad = 1;
+    } else {
+        rp.width = rp.img[2], rp.height = rp.img[3], rp.frames = rp.img[4];
+        rp.cursor = rp.img + 5;
+    }
+    rp.regs[BT_REGS_THRESHOLD_INDEX] = 128;
+    rp.regs[BT_REGS_MAX_COUNT_INDEX] = 0xFFFFFFFFu;
+    ptimer_start(BT_REPLAY_PERIOD_US, release, 0);
+}
+
+uint32_t bt_ip_read(uint32_t off);
+uint32_t bt_ip_read(uint32_t off) {
+    const uint32_t idx = off / 4;
+    if (rp.bad) return 0; /* no replay image: no IP (the id does not read 'BLOB') */
+    if (off == BT_REGS_ID_ADDR) return 0x424C4F42u;
+    if (off == BT_REGS_VERSION_ADDR) return 0x00000200u;
+    if (off == BT_REGS_SIZE_ADDR) return rp.width | rp.height << 16;
+    if (off == BT_REGS_CYCLE_COUNTER_ADDR) return cycles();
+    if (off == BT_REGS_FRAME_COUNTER_ADDR) return rp.frame_counter;
+    if (off == BT_REGS_RESULT_KIND_ADDR) return kind() | (rp.head - rp.tail) << 16;
+    if (off == BT_REGS_STATUS_ADDR) return kind() == BT_REGS_RESULT_KIND_NONE ? 1u : 0u;
+    if (off >= BT_REGS_RESULT_WORD_ADDR(0) && off <= BT_REGS_RESULT_WORD_ADDR(REGION_W - 1)) {
+        const uint32_t w = (off - BT_REGS_RESULT_WORD_ADDR(0)) / 4;
+        if (kind() == BT_REGS_RESULT_KIND_REGION) return rp.item[rp.tail % MAX_ITEMS][1 + w];
+        if (kind() == BT_REGS_RESULT_KIND_FRAME) {
+            show_head();
+            return w < RECORD_W ? rp.rec_words[w] : 0;
+        }
+        return 0;
+    }
+    return idx < BT_REGS_NUM_REGS ? rp.regs[idx] : 0;
+}
+
+void bt_ip_write(uint32_t off, uint32_t v);
+void bt_ip_write(uint32_t off, uint32_t v) {
+    const uint32_t idx = off / 4;
+    if (off == BT_REGS_COMMAND_ADDR) {
+        if ((v & BT_REGS_COMMAND_POP_MASK) && rp.head != rp.tail) {
+            if (kind() == BT_REGS_RESULT_KIND_FRAME) rp.frame_counter++;
+            rp.tail++;
+        }
+        return;
+    }
+    if (idx < BT_REGS_NUM_REGS && off < BT_REGS_RESULT_WORD_ADDR(0)) rp.regs[idx] = v;
+    if (off == BT_REGS_CONTROL_ADDR) raise();
+}
+

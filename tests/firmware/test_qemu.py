@@ -1,0 +1,109 @@
+# SPDX-License-Identifier: MIT
+"""The QEMU build of the firmware (docs/firmware.md): vector table, GIC, UART1, MMU, the application,
+library and tracker as ARM code, fed by the replay source with a recorded robot scene. pytest talks
+to UART1 over pyserial's socket:// exactly as a terminal talks to the board."""
+import re
+
+import cantools
+import pytest
+from blobtrack import firmware
+from blobtrack.model import Config
+from blobtrack.robots import default_robots, render
+from blobtrack.rtl.ghdl import ROOT
+
+DBC = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
+W, H, FRAMES = 320, 192, 40
+
+
+@pytest.fixture(scope="module")
+def elfs():
+    return firmware.build()
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    robots = default_robots(W, H, 3)
+    images = [render(robots, t, W, H, seed=t) for t in range(FRAMES)]
+    path = tmp_path_factory.mktemp("replay") / "scene.rpl"
+    regions = firmware.write_replay(path, images, Config(threshold=100))
+    return path, regions
+
+
+def decode_can(lines):
+    frames = []
+    for ln in lines:
+        m = re.fullmatch(r"C ([0-9A-F]{3}) ([0-8]) ([0-9A-F]*)", ln)
+        if m:
+            data = bytes.fromhex(m.group(3))
+            assert len(data) == int(m.group(2))
+            frames.append((int(m.group(1), 16), DBC.decode_message(int(m.group(1), 16), data)))
+    return frames
+
+
+def test_both_elfs_build_and_have_the_vector_table_first(elfs):
+    for elf in elfs.values():
+        data = elf.read_bytes()
+        assert data[:4] == b"\x7fELF" and data[18] == 40  # EM_ARM
+
+
+def test_recorded_scene_gives_the_poses_of_the_host_build(elfs, scene):
+    replay, regions = scene
+    want = firmware.expected_poses(regions, W, H)
+    with firmware.qemu(elfs["qemu"], replay) as ser:
+        rx = firmware.Lines(ser)
+        rx.until(lambda s: s == "blobtrack 0.2.0 ready")
+        ser.write(b"stream poses on\n")  # the replay starts with the first console byte
+        lines = rx.until(lambda s: s.startswith("C 120 8") and
+                         DBC.decode_message(0x120, bytes.fromhex(s.split()[3]))["frame"] == FRAMES - 1)
+        assert "OK" in lines
+        tail = rx.command(b"status")  # the rest of the last frame's output comes before this reply
+        lines += tail
+        can = decode_can(lines)
+        status = [d for i, d in can if i == 0x120]
+        assert [s["frame"] for s in status] == list(range(FRAMES))
+        assert [s["regions"] for s in status] == [len(r) for r in regions]
+        got = [dict(robot=i - 0x100, **d) for i, d in can if 0x100 <= i < 0x110]
+        assert len(got) == len(want) and len(want) >= FRAMES
+        for g, w in zip(got, want):
+            assert g["robot"] == w["robot"] and g["counter"] == w["counter"]
+            assert (g["lost"], g["initialising"]) == (w["lost"], w["initialising"])
+            assert g["x"] == pytest.approx(w["x_um"], abs=0.13) and g["y"] == pytest.approx(w["y_um"], abs=0.13)
+            assert abs((g["angle"] - w["angle"] + 180) % 360 - 180) < 0.06
+        # the console's pose stream carries the same poses
+        streamed = [ln.split() for ln in lines if ln.startswith("P ")]
+        assert len(streamed) == len(want)
+        for s, w in zip(streamed, want):
+            assert int(s[1]) == w["robot"] and float(s[2]) == pytest.approx(w["x_um"], abs=0.006)
+        # three robots, initialised once, then round robin
+        assert {w["robot"] for w in want} == {0, 1, 2} and not any(w["lost"] for w in want)
+        st = dict(ln.split() for ln in tail if re.fullmatch(r"[a-z_]+ \d+", ln))
+        assert int(st["frames"]) == FRAMES and int(st["poses"]) == len(want)
+        assert int(st["regions"]) == sum(len(r) for r in regions)
+
+
+def test_console_over_uart_every_command_and_malformed_lines(elfs):
+    """No replay image: the firmware reports the missing IP and still serves its console."""
+    with firmware.qemu(elfs["qemu"]) as ser:
+        rx = firmware.Lines(ser)
+        assert rx.until(lambda s: "no BLOB IP" in s)
+        cmd = rx.command
+
+        assert cmd(b"version") == ["blobtrack 0.2.0", "OK"]
+        assert cmd(b"help")[-1] == "OK"
+        before = cmd(b"get all")
+        for line, shown in ((b"set threshold 42", "threshold 42"), (b"set roi 1 2 300 200", "roi 1 2 300 200"),
+                            (b"set distortion_k 1.5e-7", "distortion_k 1.5e-07"), (b"set weight offset", "weight offset"),
+                            (b"set led_spacing 10 30.5", "led_spacing 10 30.5"), (b"set can_bitrate 500000",
+                                                                                  "can_bitrate 500000")):
+            assert cmd(line) == [shown, "OK"]
+            assert cmd(b"get " + line.split()[1]) == [shown, "OK"]
+        after_sets = cmd(b"get all")
+        assert after_sets != before
+        for bad, code in ((b"frobnicate", 1), (b"set threshold 256", 2), (b"set roi 1 2", 3), (b"get nope", 4),
+                          (b"x" * 300, 5), (b"set threshold \x80\x81", 6), (b"set threshold nan", 7)):
+            out = cmd(bad)
+            assert out[-1].startswith(f"ERR {code} "), (bad, out)
+        assert cmd(b"get all") == after_sets  # the errors changed nothing
+        assert cmd(b"reinit") == ["OK"]
+        st = cmd(b"status")
+        assert st[-1] == "OK" and "console_errors 7" in st
