@@ -54,6 +54,19 @@ def run_bench(frames: int = 3, ghdl: bool = True) -> None:
     from .rtl import run_ghdl, run_verilator
 
     click.echo(f"machine: {machine()}")
+    from .firmware import isr_model, isr_timing
+
+    samples = []
+    for robots in (1, 3, 8):
+        s = isr_timing(robots)
+        samples += s
+        worst = max(x["instructions"] for x in s)
+        click.echo(f"firmware in QEMU (-icount shift=0, ARM instructions in the IP interrupt handler), {robots} robots, "
+                   f"{s[1]['regions']} regions a frame: median {sorted(x['instructions'] for x in s)[len(s) // 2]}, "
+                   f"worst {worst} per frame")
+    m = isr_model(samples)
+    click.echo(f"  fit over {len(samples)} frames: {m['base']:.0f} + {m['per_region']:.0f} x regions + "
+               f"{m['per_pose']:.0f} x poses instructions per frame (goal: <= 2000 per region with its pose share)")
     for robots in (1, 3, 8):
         r = lib_instructions(robots)
         click.echo(f"C library on the host (gcc -O2, x86-64 instructions, callgrind), {robots} robots: "

@@ -38,7 +38,7 @@ typedef struct {
     double dist_cx, dist_cy, dist_k, pixel_pitch_um;
     uint32_t can_bitrate, can_base_id, robots;
     double led_spacing_min, led_spacing_max;
-    uint32_t lost_limit, roi_half, stream_poses, stream_regions, stream_frames;
+    uint32_t lost_limit, roi_half, stream_poses, stream_regions, stream_frames, stream_timing;
 } bt_config;
 typedef struct { int n; double v[4]; } bt_values;
 void bt_config_defaults(bt_config *c);
@@ -92,6 +92,7 @@ void bt_console_init(bt_console *c, bt_config *cfg, const bt_counters *cnt, bt_c
                      const char *version);
 void bt_console_input(bt_console *c, const uint8_t *bytes, size_t n);
 void bt_console_pose(bt_console *c, const bt_pose *p, double x_um, double y_um, double angle_deg);
+void bt_console_timing(bt_console *c, uint32_t frame, uint32_t ns, uint32_t regions, uint32_t poses);
 """
 PARAMS = ("threshold", "weight", "min_count", "max_count", "roi", "line_width", "distortion_c", "distortion_k",
           "pixel_pitch", "can_bitrate", "can_base", "robots", "led_spacing", "lost_limit", "roi_half")

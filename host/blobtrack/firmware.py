@@ -56,10 +56,11 @@ def record_words(frame: int, width: int, height: int, regions: int, suppressed: 
     return w
 
 
-def write_replay(path: Path, images: list[np.ndarray], cfg: Config) -> list[list[dict]]:
-    """The replay image of docs/firmware.md from the golden model's regions; returns them per frame."""
+def write_replay(path: Path, images: list[np.ndarray], cfg: Config, period_us: int = 0) -> list[list[dict]]:
+    """The replay image of docs/firmware.md from the golden model's regions; returns them per frame.
+    period_us: one frame every so many microseconds (0: the firmware's default, 4 ms)."""
     h, w = images[0].shape
-    out = [REPLAY_MAGIC, 1, w, h, len(images)]
+    out = [REPLAY_MAGIC, 1, w, h, len(images), period_us]
     per_frame = []
     for k, img in enumerate(images):
         res = run_frame(img, cfg)
@@ -171,3 +172,43 @@ class Lines:
         """Send a console line; its reply up to and including OK or ERR."""
         self.ser.write(line + b"\n")
         return self.until(lambda s: s == "OK" or s.startswith("ERR "), timeout)
+
+
+def scene_images(robots: int, frames: int, width: int | None = None, height: int = 192) -> list[np.ndarray]:
+    from .robots import default_robots, render
+
+    width = width or max(320, 80 * robots)
+    rs = default_robots(width, height, robots)
+    return [render(rs, t, width, height, seed=t) for t in range(frames)]
+
+
+def isr_timing(robots: int, frames: int = 30, elf: Path | None = None) -> list[dict]:
+    """Run a recorded scene in QEMU with -icount shift=0 (one instruction = 1 ns of guest time) and
+    return the interrupt handler's time per frame from the console's timing stream (T lines)."""
+    import tempfile
+
+    elf = elf or build()["qemu"]
+    images = scene_images(robots, frames)
+    with tempfile.TemporaryDirectory() as d:
+        replay = Path(d) / "scene.rpl"
+        write_replay(replay, images, Config(threshold=100))
+        with qemu(elf, replay) as ser:
+            rx = Lines(ser)
+            rx.until(lambda s: s == "blobtrack 0.2.0 ready")
+            ser.write(b"stream timing on\n")
+            lines = rx.until(lambda s: s.startswith(f"T {frames - 1} "), timeout=60)
+    out = []
+    for ln in lines:
+        if ln.startswith("T "):
+            frame, ns, regions, poses = map(int, ln.split()[1:])
+            out.append({"frame": frame, "instructions": ns, "regions": regions, "poses": poses})
+    return out
+
+
+def isr_model(samples: list[dict]) -> dict:
+    """Least squares: instructions per frame = base + per_region * regions + per_pose * poses."""
+    a = np.array([[1.0, s["regions"], s["poses"]] for s in samples])
+    y = np.array([s["instructions"] for s in samples], float)
+    (base, per_region, per_pose), *_ = np.linalg.lstsq(a, y, rcond=None)
+    return {"base": base, "per_region": per_region, "per_pose": per_pose,
+            "worst": max(samples, key=lambda s: s["instructions"])}

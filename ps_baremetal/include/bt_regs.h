@@ -15,6 +15,40 @@
 #define BT_REGS_RESULT_KIND_REGION (1)
 // Value of register constant 'result_kind_frame'.
 #define BT_REGS_RESULT_KIND_FRAME (2)
+// Value of register constant 'region_count_word'.
+#define BT_REGS_REGION_COUNT_WORD (0)
+// Value of register constant 'region_min_x_word'.
+#define BT_REGS_REGION_MIN_X_WORD (2)
+// Value of register constant 'region_max_x_word'.
+#define BT_REGS_REGION_MAX_X_WORD (4)
+// Value of register constant 'region_min_y_word'.
+#define BT_REGS_REGION_MIN_Y_WORD (6)
+// Value of register constant 'region_max_y_word'.
+#define BT_REGS_REGION_MAX_Y_WORD (8)
+// Value of register constant 'region_sum_x_word'.
+#define BT_REGS_REGION_SUM_X_WORD (10)
+// Value of register constant 'region_sum_y_word'.
+#define BT_REGS_REGION_SUM_Y_WORD (12)
+// Value of register constant 'region_sum_xx_word'.
+#define BT_REGS_REGION_SUM_XX_WORD (14)
+// Value of register constant 'region_sum_yy_word'.
+#define BT_REGS_REGION_SUM_YY_WORD (16)
+// Value of register constant 'region_sum_xy_word'.
+#define BT_REGS_REGION_SUM_XY_WORD (18)
+// Value of register constant 'region_sum_w_word'.
+#define BT_REGS_REGION_SUM_W_WORD (20)
+// Value of register constant 'region_sum_wx_word'.
+#define BT_REGS_REGION_SUM_WX_WORD (22)
+// Value of register constant 'region_sum_wy_word'.
+#define BT_REGS_REGION_SUM_WY_WORD (24)
+// Value of register constant 'region_min_xpy_word'.
+#define BT_REGS_REGION_MIN_XPY_WORD (26)
+// Value of register constant 'region_max_xpy_word'.
+#define BT_REGS_REGION_MAX_XPY_WORD (28)
+// Value of register constant 'region_min_xmy_word'.
+#define BT_REGS_REGION_MIN_XMY_WORD (30)
+// Value of register constant 'region_max_xmy_word'.
+#define BT_REGS_REGION_MAX_XMY_WORD (32)
 // Value of register constant 'region_cycle_word'.
 #define BT_REGS_REGION_CYCLE_WORD (34)
 // Value of register constant 'region_frame_word'.

@@ -107,3 +107,42 @@ def test_console_over_uart_every_command_and_malformed_lines(elfs):
         assert cmd(b"reinit") == ["OK"]
         st = cmd(b"status")
         assert st[-1] == "OK" and "console_errors 7" in st
+
+
+def test_timing_stream_counts_the_handler_per_frame(elfs):
+    """The instruction benchmark's source: T lines (not timed here; `blobtrack bench` prints the numbers)."""
+    samples = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
+    # -icount makes guest time count instructions; what still varies between runs is how often the
+    # UART's transmit FIFO is found full (QEMU drains it at the host socket's pace) and the 10-instruction
+    # tick of the 100 MHz global timer: two runs agree within 1 %
+    again = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
+    assert all(abs(a["instructions"] - b["instructions"]) <= 0.01 * b["instructions"] for a, b in zip(again, samples))
+    assert [s["frame"] for s in samples] == list(range(8))
+    assert samples[0]["poses"] == 3 and all(s["poses"] == 1 for s in samples[1:])
+    assert all(s["regions"] == 6 and s["instructions"] > 0 for s in samples)
+
+
+def test_frames_at_a_high_rate_while_the_console_is_busy_lose_nothing(elfs, tmp_path):
+    """Frame records and regions every 400 us while a burst of console commands is parsed and the
+    CAN log is written: every frame, every pose, every reply, in order."""
+    images = firmware.scene_images(3, 60)
+    replay = tmp_path / "fast.rpl"
+    regions = firmware.write_replay(replay, images, Config(threshold=100), period_us=400)
+    want = firmware.expected_poses(regions, images[0].shape[1], images[0].shape[0])
+    burst = b"".join(b"set threshold %d\nget roi_half\n" % (100 + i % 50) for i in range(40))
+    with firmware.qemu(elfs["qemu"], replay) as ser:
+        rx = firmware.Lines(ser)
+        rx.until(lambda s: s == "blobtrack 0.2.0 ready")
+        ser.write(burst)  # the replay starts with these bytes: frames and commands interleave
+        lines = rx.until(lambda s: s.startswith("C 120 8") and
+                         DBC.decode_message(0x120, bytes.fromhex(s.split()[3]))["frame"] == 59, timeout=60)
+        lines += rx.command(b"get threshold")
+    replies = [ln for ln in lines if not re.match(r"[A-Z] ", ln)]
+    expect = []
+    for i in range(40):
+        expect += [f"threshold {100 + i % 50}", "OK", "roi_half 48", "OK"]
+    assert replies == [*expect, "threshold 139", "OK"]
+    can = decode_can(lines)
+    assert [d["frame"] for i, d in can if i == 0x120] == list(range(60))
+    got = [(i - 0x100, d["counter"]) for i, d in can if 0x100 <= i < 0x110]
+    assert got == [(w["robot"], w["counter"]) for w in want]

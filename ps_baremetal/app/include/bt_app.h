@@ -44,7 +44,8 @@ typedef struct {
     bt_track_point pts[BT_APP_POINTS];    /* the current frame's region centres */
     int n_pts;
     uint32_t pts_frame;
-    uint32_t isr_instr_marker;            /* for benchmarks: items handled in the last drain */
+    uint64_t frame_ns;                    /* handler time spent on the current frame so far */
+    uint32_t frame_regions, frame_poses;  /* its regions and the poses its record gave */
 } bt_app;
 
 bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_width, uint32_t image_height);

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT
  * bt_app: see bt_app.h. Register offsets and fields come only from the generated bt_regs.h.
- * Per frame: every region costs one bt_region_derive and one bt_optics_undistort; the record
- * costs one bt_track_frame and one CAN frame per pose plus the frame status (docs/firmware.md
- * states the worst case as a formula of regions and robots).
+ * Per frame: every region costs 13 register reads, one bt_region_centre and one bt_optics_undistort;
+ * the record costs 11 reads, one bt_track_frame, one CAN frame per pose plus the frame status, and
+ * the ROI write (docs/firmware.md states the handler's instructions per frame as a formula of
+ * regions and poses, measured in QEMU).
  */
 #include "bt_app.h"
 
@@ -97,22 +98,26 @@ bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_wid
     return BT_APP_OK;
 }
 
+static uint64_t rd64(bt_app *a, uint32_t word) {
+    return (uint64_t)rd(a, BT_REGS_RESULT_WORD_ADDR(word)) | (uint64_t)rd(a, BT_REGS_RESULT_WORD_ADDR(word + 1)) << 32;
+}
+
+/* a region: only the words its position needs (13 of 36 reads over the bus) */
 static void region(bt_app *a) {
-    uint32_t w[BT_REGION_WORDS];
-    for (uint32_t i = 0; i < BT_REGION_WORDS; i++) w[i] = rd(a, BT_REGS_RESULT_WORD_ADDR(i));
+    const uint64_t n = rd64(a, BT_REGS_REGION_COUNT_WORD), sw = rd64(a, BT_REGS_REGION_SUM_W_WORD);
+    const uint64_t sx = rd64(a, BT_REGS_REGION_SUM_X_WORD), sy = rd64(a, BT_REGS_REGION_SUM_Y_WORD);
+    const uint64_t swx = rd64(a, BT_REGS_REGION_SUM_WX_WORD), swy = rd64(a, BT_REGS_REGION_SUM_WY_WORD);
     const uint32_t frame = rd(a, BT_REGS_RESULT_WORD_ADDR(BT_REGS_REGION_FRAME_WORD));
-    bt_region_raw raw;
-    bt_region_derived d;
+    double cx, cy;
     a->cnt.regions++;
-    if (bt_region_from_words(w, &raw) != BT_REGION_OK || bt_region_derive(&raw, &d) != BT_REGION_OK) return;
+    if (bt_region_centre(n, sx, sy, sw, swx, swy, &cx, &cy) != BT_REGION_OK) return;
     if (frame != a->pts_frame) a->n_pts = 0, a->pts_frame = frame; /* a frame whose record was lost */
-    bt_console_region(&a->con, frame, raw.count, d.cog_x, d.cog_y);
+    bt_console_region(&a->con, frame, n, (double)sx / (double)n, (double)sy / (double)n);
     if (a->n_pts == BT_APP_POINTS) return;
     const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
     bt_track_point *p = &a->pts[a->n_pts++];
-    const double cx = d.has_wcog ? d.wcog_x : d.cog_x, cy = d.has_wcog ? d.wcog_y : d.cog_y;
     bt_optics_undistort(&o, cx, cy, &p->x, &p->y);
-    p->size = (double)raw.count;
+    p->size = (double)n;
 }
 
 static void record(bt_app *a) {
@@ -151,6 +156,7 @@ static void record(bt_app *a) {
                 q.status |= corrected ? BT_POSE_CORRECTED : 0;
                 bt_console_pose(&a->con, &q, x_um, y_um, deg);
                 a->cnt.poses++;
+                a->frame_poses++;
             }
         }
         write_window(a);
@@ -161,17 +167,31 @@ static void record(bt_app *a) {
 
 int bt_app_on_ip_irq(bt_app *a, int max_items) {
     int n = 0;
+    uint64_t t0 = a->plat->time_ns(a->plat->ctx);
     while (max_items <= 0 || n < max_items) {
         const uint32_t kind = FIELD(rd(a, BT_REGS_RESULT_KIND_ADDR), RESULT_KIND_KIND);
-        if (kind == BT_REGS_RESULT_KIND_REGION)
+        if (kind == BT_REGS_RESULT_KIND_REGION) {
             region(a);
-        else if (kind == BT_REGS_RESULT_KIND_FRAME)
+            a->frame_regions++;
+        } else if (kind == BT_REGS_RESULT_KIND_FRAME) {
+            const uint32_t frame = rd(a, BT_REGS_RESULT_WORD_ADDR(BT_REGS_RECORD_FRAME_WORD));
             record(a);
-        else
+            wr(a, BT_REGS_COMMAND_ADDR, BT_REGS_COMMAND_POP_MASK);
+            n++;
+            const uint64_t t1 = a->plat->time_ns(a->plat->ctx);
+            a->frame_ns += t1 - t0;
+            bt_console_timing(&a->con, frame, (uint32_t)(a->frame_ns > 0xFFFFFFFFu ? 0xFFFFFFFFu : a->frame_ns),
+                              a->frame_regions, a->frame_poses);
+            a->frame_ns = 0, a->frame_regions = a->frame_poses = 0;
+            t0 = a->plat->time_ns(a->plat->ctx); /* the report itself is not counted */
+            continue;
+        } else {
             break;
+        }
         wr(a, BT_REGS_COMMAND_ADDR, BT_REGS_COMMAND_POP_MASK);
         n++;
     }
+    a->frame_ns += a->plat->time_ns(a->plat->ctx) - t0;
     a->cnt.records_lost = rd(a, BT_REGS_RECORDS_LOST_ADDR);
     a->cnt.cam_lost = rd(a, BT_REGS_CAM_FIFO_LOST_ADDR);
     return n;

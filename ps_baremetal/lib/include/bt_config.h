@@ -37,7 +37,7 @@ typedef struct {
     uint32_t lost_limit;       /* updates without the robot before re-initialisation, 1..1000 */
     uint32_t roi_half;         /* half size of the fast-tracking ROI, pixels, 4..4096 */
     /* console streams */
-    uint32_t stream_poses, stream_regions, stream_frames;  /* 0 or 1 */
+    uint32_t stream_poses, stream_regions, stream_frames, stream_timing;  /* 0 or 1 */
 } bt_config;
 
 typedef enum {

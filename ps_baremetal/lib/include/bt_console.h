@@ -57,6 +57,8 @@ void bt_console_input(bt_console *c, const uint8_t *bytes, size_t n);
 void bt_console_pose(bt_console *c, const bt_pose *p, double x_um, double y_um, double angle_deg);
 void bt_console_region(bt_console *c, uint32_t frame, uint64_t count, double cog_x, double cog_y);
 void bt_console_frame(bt_console *c, uint32_t frame, uint32_t flags, uint32_t regions, uint32_t latency);
+/* the time the interrupt handler spent on a frame (its regions and its record) */
+void bt_console_timing(bt_console *c, uint32_t frame, uint32_t ns, uint32_t regions, uint32_t poses);
 
 #ifdef __cplusplus
 }

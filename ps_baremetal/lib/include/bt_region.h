@@ -53,6 +53,10 @@ typedef enum {
 
 /* Raw features from the result window's words 0..33 (64-bit little-endian word pairs). */
 bt_region_status bt_region_from_words(const uint32_t words[BT_REGION_WORDS], bt_region_raw *out);
+/* The position a tracker uses: the weighted centre of gravity, or the centre of gravity when the
+ * weights sum to 0 (six raw features suffice, so a driver reads only their words). */
+bt_region_status bt_region_centre(uint64_t count, uint64_t sum_x, uint64_t sum_y, uint64_t sum_w, uint64_t sum_wx,
+                                  uint64_t sum_wy, double *x, double *y);
 /* Every derived value; returns an error, and leaves *out zeroed, for an empty or inconsistent region. */
 bt_region_status bt_region_derive(const bt_region_raw *r, bt_region_derived *out);
 

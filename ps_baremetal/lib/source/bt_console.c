@@ -108,7 +108,7 @@ static const char *const kHelp =
     "set PARAM VALUE...           set a parameter (all its values at once)\n"
     "reinit                       re-initialise tracking (full frame)\n"
     "status                       counters\n"
-    "stream poses|regions|frames on|off, stream off   unsolicited P/R/F lines\n"
+    "stream poses|regions|frames|timing on|off, stream off   unsolicited P/R/F/T lines\n"
     "parameters: threshold 0..255 | weight value|offset | min_count N | max_count N | roi X0 Y0 X1 Y1 |\n"
     "  line_width 0..65535 | distortion_c CX CY | distortion_k K | pixel_pitch UM | can_bitrate 125000|250000|"
     "500000|1000000 |\n"
@@ -182,16 +182,17 @@ static int command(bt_console *c, tok *t, int n, out_t *o) {
         }
     } else if (eq(t[0], "stream")) {
         if (n == 2 && eq(t[1], "off")) {
-            c->cfg->stream_poses = c->cfg->stream_regions = c->cfg->stream_frames = 0;
+            c->cfg->stream_poses = c->cfg->stream_regions = c->cfg->stream_frames = c->cfg->stream_timing = 0;
         } else if (n == 3 && (eq(t[2], "on") || eq(t[2], "off"))) {
             uint32_t *s = eq(t[1], "poses") ? &c->cfg->stream_poses
                           : eq(t[1], "regions") ? &c->cfg->stream_regions
                           : eq(t[1], "frames")  ? &c->cfg->stream_frames
+                          : eq(t[1], "timing")  ? &c->cfg->stream_timing
                                                 : NULL;
-            if (!s) return err(c, o, BT_ERR_UNKNOWN_PARAMETER, "stream poses, regions or frames");
+            if (!s) return err(c, o, BT_ERR_UNKNOWN_PARAMETER, "stream poses, regions, frames or timing");
             *s = eq(t[2], "on");
         } else {
-            return err(c, o, BT_ERR_ARGUMENTS, "stream poses|regions|frames on|off, or stream off");
+            return err(c, o, BT_ERR_ARGUMENTS, "stream poses|regions|frames|timing on|off, or stream off");
         }
     } else {
         return err(c, o, BT_ERR_UNKNOWN_COMMAND, "unknown command (try help)");
@@ -294,6 +295,19 @@ void bt_console_frame(bt_console *c, uint32_t frame, uint32_t flags, uint32_t re
     put_num(&o, regions);
     put(&o, " ");
     put_num(&o, latency);
+    put(&o, "\n");
+    flush(c, &o);
+}
+
+void bt_console_timing(bt_console *c, uint32_t frame, uint32_t ns, uint32_t regions, uint32_t poses) {
+    if (!c->cfg->stream_timing) return;
+    out_t o = {.len = 0};
+    const uint32_t v[4] = {frame, ns, regions, poses};
+    put(&o, "T");
+    for (int i = 0; i < 4; i++) {
+        put(&o, " ");
+        put_num(&o, v[i]);
+    }
     put(&o, "\n");
     flush(c, &o);
 }

@@ -169,3 +169,16 @@ bt_region_status bt_region_derive(const bt_region_raw *r, bt_region_derived *d) 
     d->solidity = d->octagon_pixels > 0 ? n / d->octagon_pixels : 0.0;
     return BT_REGION_OK;
 }
+
+bt_region_status bt_region_centre(uint64_t count, uint64_t sum_x, uint64_t sum_y, uint64_t sum_w, uint64_t sum_wx,
+                                  uint64_t sum_wy, double *x, double *y) {
+    if (count == 0) return BT_REGION_EMPTY;
+    if (sum_w > 0) {
+        *x = (double)sum_wx / (double)sum_w;
+        *y = (double)sum_wy / (double)sum_w;
+    } else {
+        *x = (double)sum_x / (double)count;
+        *y = (double)sum_y / (double)count;
+    }
+    return BT_REGION_OK;
+}

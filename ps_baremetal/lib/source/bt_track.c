@@ -16,6 +16,10 @@ typedef struct {
     double d;
 } pair_t;
 
+/* the distance of two points: pixel coordinates never overflow, so plain sqrt (one VSQRT on the
+ * Cortex-A9) serves where hypot's scaling would cost hundreds of instructions */
+static double dist(double dx, double dy) { return sqrt(dx * dx + dy * dy); }
+
 static double wrap(double a) { /* to (-pi, pi] */
     while (a > kPi) a -= 2 * kPi;
     while (a <= -kPi) a += 2 * kPi;
@@ -79,7 +83,7 @@ static void pose_of(const bt_tracker *t, const bt_track_point *p, int a, int b, 
     out[0] = (p[first].x + p[second].x) / 2; /* eq. 5.1 */
     out[1] = (p[first].y + p[second].y) / 2; /* eq. 5.2 */
     out[2] = atan2(p[second].y - p[first].y, p[second].x - p[first].x); /* eq. 5.3 */
-    out[3] = hypot(p[second].x - p[first].x, p[second].y - p[first].y);
+    out[3] = dist(p[second].x - p[first].x, p[second].y - p[first].y);
 }
 
 static void emit(bt_track_out *o, int i, bt_robot *r, uint32_t status) {
@@ -101,8 +105,9 @@ static int pairs_of(const bt_tracker *t, const bt_track_point *p, int n, pair_t 
     double longest = INFINITY; /* the longest pair kept, once the list is full */
     for (int a = 0; a < n; a++)
         for (int b = a + 1; b < n; b++) {
-            const double d = hypot(p[b].x - p[a].x, p[b].y - p[a].y);
-            if (d < t->cfg.spacing_min || d > t->cfg.spacing_max) continue;
+            const double dx = p[b].x - p[a].x, dy = p[b].y - p[a].y, d2 = dx * dx + dy * dy;
+            if (d2 < t->cfg.spacing_min * t->cfg.spacing_min || d2 > t->cfg.spacing_max * t->cfg.spacing_max) continue;
+            const double d = sqrt(d2);
             if (np == max && !(d < longest)) continue; /* full: keep the shortest */
             int k = np < max ? np++ : max - 1;
             while (k > 0 && pairs[k - 1].d > d) {
@@ -138,7 +143,7 @@ static void initialise(bt_tracker *t, const bt_track_point *p, int n, bt_track_o
             const double mx = (p[chosen[c][0]].x + p[chosen[c][1]].x) / 2, my = (p[chosen[c][0]].y + p[chosen[c][1]].y) / 2;
             for (int r = 0; r < (int)t->cfg.robots; r++) {
                 if (!t->robot[r].valid || taken[r]) continue;
-                const double d = hypot(mx - t->robot[r].x, my - t->robot[r].y);
+                const double d = dist(mx - t->robot[r].x, my - t->robot[r].y);
                 if (d < best) best = d, bc = c, br = r;
             }
         }
@@ -203,10 +208,11 @@ static void fast(bt_tracker *t, int target, const bt_window *w, const bt_track_p
         if (!inside[a]) continue;
         for (int b = a + 1; b < n; b++) {
             if (!inside[b]) continue;
-            const double d = hypot(p[b].x - p[a].x, p[b].y - p[a].y);
-            if (d < t->cfg.spacing_min || d > t->cfg.spacing_max) continue;
-            const double turn = fabs(wrap(2 * (atan2(p[b].y - p[a].y, p[b].x - p[a].x) - r->phi))) / 2;
-            const double cost = hypot((p[a].x + p[b].x) / 2 - px, (p[a].y + p[b].y) / 2 - py) + fabs(d - r->spacing) +
+            const double dx = p[b].x - p[a].x, dy = p[b].y - p[a].y, d2 = dx * dx + dy * dy;
+            if (d2 < t->cfg.spacing_min * t->cfg.spacing_min || d2 > t->cfg.spacing_max * t->cfg.spacing_max) continue;
+            const double d = sqrt(d2);
+            const double turn = fabs(wrap(2 * (atan2(dy, dx) - r->phi))) / 2;
+            const double cost = dist((p[a].x + p[b].x) / 2 - px, (p[a].y + p[b].y) / 2 - py) + fabs(d - r->spacing) +
                                 r->spacing * turn;
             if (cost < best) best = cost, ba = a, bb = b;
         }

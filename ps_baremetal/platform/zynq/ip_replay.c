@@ -8,7 +8,8 @@
  * timer at release; the IP's level interrupt 61 is raised by setting it pending in the GIC
  * distributor while the window holds an item and control enables it. The replay waits for the
  * first byte on the console, so a test can switch streams on before the first frame.
- * Replay image: u32 'RPLY', version 1, width, height, frames; then per frame its item count
+ * Replay image: u32 'RPLY', version 1, width, height, frames, frame period in microseconds
+ * (0: BT_REPLAY_PERIOD_US); then per frame its item count
  * and the items: a kind word (1 region, 2 record) and 36 (region) or 11 (record) words. */
 #include "zynq.h"
 
@@ -33,6 +34,7 @@ static struct {
     uint32_t regs[BT_REGS_NUM_REGS];
     uint32_t frame_counter, rec_words[RECORD_W];
     int started, bad;
+    uint32_t period_us;
 } rp;
 
 extern int bt_replay_console_seen; /* main.c: the first console byte has arrived */
@@ -90,21 +92,25 @@ static void release(void *ctx) {
 void bt_ip_init(void);
 void bt_ip_init(void) {
     rp.img = (const uint32_t *)BT_REPLAY_ADDR;
+    rp.period_us = BT_REPLAY_PERIOD_US;
     if (rp.img[0] != 0x594C5052u || rp.img[1] != 1u) { /* 'RPLY' */
         rp.bad = 1;
     } else {
         rp.width = rp.img[2], rp.height = rp.img[3], rp.frames = rp.img[4];
-        rp.cursor = rp.img + 5;
+        if (rp.img[5]) rp.period_us = rp.img[5];
+        rp.cursor = rp.img + 6;
     }
     rp.regs[BT_REGS_THRESHOLD_INDEX] = 128;
     rp.regs[BT_REGS_MAX_COUNT_INDEX] = 0xFFFFFFFFu;
-    ptimer_start(BT_REPLAY_PERIOD_US, release, 0);
+    ptimer_start(rp.period_us, release, 0);
 }
 
 uint32_t bt_ip_read(uint32_t off);
 uint32_t bt_ip_read(uint32_t off) {
     const uint32_t idx = off / 4;
     if (rp.bad) return 0; /* no replay image: no IP (the id does not read 'BLOB') */
+    if (off >= BT_REGS_RESULT_WORD_ADDR(0) && kind() == BT_REGS_RESULT_KIND_REGION && off <= BT_REGS_RESULT_WORD_ADDR(REGION_W - 1))
+        return rp.item[rp.tail % MAX_ITEMS][1 + (off - BT_REGS_RESULT_WORD_ADDR(0)) / 4]; /* the common case first */
     if (off == BT_REGS_ID_ADDR) return 0x424C4F42u;
     if (off == BT_REGS_VERSION_ADDR) return 0x00000200u;
     if (off == BT_REGS_SIZE_ADDR) return rp.width | rp.height << 16;
