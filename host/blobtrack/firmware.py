@@ -115,16 +115,18 @@ def free_port() -> int:
 
 
 @contextmanager
-def qemu(elf: Path, replay: Path | None = None, icount: bool = True, extra: list[str] | None = None):
-    """QEMU's xilinx-zynq-a9 running the ELF, UART1 on a TCP server socket; yields a pyserial port
-    (`socket://`), exactly as a terminal would talk to the board."""
+def qemu(elf: Path | None, replay: Path | None = None, icount: bool = True, extra: list[str] | None = None):
+    """QEMU's xilinx-zynq-a9 running the ELF (or, with elf None, what `extra` loads), UART1 on a TCP
+    server socket; yields a pyserial port (`socket://`), exactly as a terminal talks to the board."""
     import serial
 
     if shutil.which("qemu-system-arm") is None:
         raise SimulationError("qemu-system-arm is not installed (run `make setup`)")
     port = free_port()
     cmd = ["qemu-system-arm", "-M", "xilinx-zynq-a9", "-m", "1G", "-display", "none", "-monitor", "none",
-           "-serial", "null", "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on", "-kernel", str(elf)]
+           "-serial", "null", "-serial", f"tcp:127.0.0.1:{port},server=on,wait=on"]
+    if elf is not None:
+        cmd += ["-kernel", str(elf)]
     if icount:
         cmd += ["-icount", "shift=0,sleep=off"]
     if replay is not None:
@@ -161,7 +163,7 @@ class Lines:
         while time.monotonic() - t0 < timeout:
             while b"\n" in self.buf:
                 line, self.buf = self.buf.split(b"\n", 1)
-                text = line.decode("ascii", errors="replace")
+                text = line.decode("ascii", errors="replace").rstrip("\r")  # U-Boot ends lines with CRLF
                 lines.append(text)
                 if predicate(text):
                     return lines
