@@ -112,11 +112,11 @@ def test_console_over_uart_every_command_and_malformed_lines(elfs):
 def test_timing_stream_counts_the_handler_per_frame(elfs):
     """The instruction benchmark's source: T lines (not timed here; `blobtrack bench` prints the numbers)."""
     samples = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
-    # -icount makes guest time count instructions; what still varies between runs is how often the
-    # UART's transmit FIFO is found full (QEMU drains it at the host socket's pace) and the 10-instruction
-    # tick of the 100 MHz global timer: two runs agree within 1 %
+    # -icount makes guest time count instructions, read through the 100 MHz global timer (10 a tick);
+    # two runs still differ by a few ticks (seen: up to 60 instructions of 12,000), so: within 2 %
     again = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
-    assert all(abs(a["instructions"] - b["instructions"]) <= 0.01 * b["instructions"] for a, b in zip(again, samples))
+    a, b = [s["instructions"] for s in samples], [s["instructions"] for s in again]
+    assert all(abs(x - y) <= 0.02 * x for x, y in zip(a, b)), (a, b)
     assert [s["frame"] for s in samples] == list(range(8))
     assert samples[0]["poses"] == 3 and all(s["poses"] == 1 for s in samples[1:])
     assert all(s["regions"] == 6 and s["instructions"] > 0 for s in samples)

@@ -71,6 +71,9 @@ size_t uart_read(uint8_t *buf, size_t max) {
     return n;
 }
 
+/* Text goes into the ring only; the transmit interrupt moves it to the FIFO. So a writer's cost does
+ * not depend on how full the FIFO happens to be (the interrupt handler's instruction count stays
+ * the same from run to run), and only a full ring makes a writer pump the FIFO itself. */
 size_t uart_write(const char *text, size_t len) {
     size_t n = 0;
     uint64_t t0 = 0;
@@ -80,7 +83,10 @@ size_t uart_write(const char *text, size_t len) {
             tx[tx_head % TX_N] = (uint8_t)text[n++];
             tx_head++;
         }
-        tx_pump();
+        if (n < len)
+            tx_pump(); /* the ring is full: make room by polling the FIFO */
+        else
+            U(IER) = I_TXEMPTY;
         irq_restore(s);
         if (n < len) { /* ring full: drain by polling, with a time limit */
             if (!t0) t0 = gtimer_now();
