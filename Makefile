@@ -6,17 +6,18 @@ STAMP := build/.setup-stamp
 APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
                 device-tree-compiler cppcheck valgrind make python3-venv python3-dev g++ \
                 u-boot-tools bison flex bc mtools fdisk bmap-tools dpkg-dev libssl-dev libgnutls28-dev \
-                python3-setuptools uuid-dev xxd
+                python3-setuptools uuid-dev xxd gcc-arm-linux-gnueabihf
 PYTEST_ARGS ?=
 JOBS ?= 2
 
-.PHONY: setup demo test lint clean campaign bench help synth regs firmware sdcard bitstream
+.PHONY: setup demo test lint clean campaign bench help synth regs firmware sdcard bitstream linux
 
 help:
 	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
 	@echo "make test   - run the whole test suite"
 	@echo "make firmware - the ZedBoard and QEMU ELFs (build/firmware/), with their section sizes"
 	@echo "make sdcard - build/sdcard/zedboard.img (+ .bmap): U-Boot SPL, U-Boot, boot script, firmware (docs/flashing.md)"
+	@echo "make linux  - libblobuio, blobtrackd (native and armhf) and the device-tree overlay (docs/linux.md)"
 	@echo "make bitstream - the PL bitstream through openXC7 when it is installed (else: what is missing)"
 	@echo "make lint   - ruff, cppcheck, C headers with -Werror, GHDL analysis with warnings as errors"
 	@echo "make setup  - install Debian packages and the Python environment (idempotent)"
@@ -51,6 +52,9 @@ bench: $(STAMP)
 
 firmware: $(STAMP)
 	$(MAKE) -C ps_baremetal OUT=$(CURDIR)/build/firmware
+
+linux: $(STAMP)
+	$(MAKE) -C linux_driver OUT=$(CURDIR)/build/linux
 
 sdcard: $(STAMP)
 	$(PY) -m blobtrack.sdcard

@@ -23,7 +23,7 @@ step "C headers: -std=c11 -Wall -Wextra -Werror (gcc, arm-none-eabi-gcc)"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for h in $(git ls-files 'ps_baremetal/*.h' 'linux_driver/*.h'); do
-  inc=(-I"$PWD/ps_baremetal/include" -I"$PWD/ps_baremetal/lib/include")
+  inc=(-I"$PWD/ps_baremetal/include" -I"$PWD/ps_baremetal/lib/include" -I"$PWD/ps_baremetal/app/include" -I"$PWD/ps_baremetal/platform/zynq")
   printf '#include "%s"\n' "$PWD/$h" > "$tmp/h.c"
   for cc in gcc arm-none-eabi-gcc; do
     command -v "$cc" >/dev/null || { echo "lint: $cc missing (make setup)"; fail=1; continue; }

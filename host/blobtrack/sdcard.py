@@ -82,10 +82,11 @@ def _lock(path: Path):
 
 
 def uboot() -> dict[str, Path]:
-    """U-Boot's SPL boot.bin, u-boot.img and u-boot-dtb.bin for the ZedBoard (cached in build/u-boot/)."""
+    """U-Boot's SPL boot.bin, u-boot.img, u-boot-dtb.bin and the upstream zynq-zed device tree for the
+    ZedBoard (cached in build/u-boot/)."""
     base = build_dir() / "u-boot"
     out = base / UBOOT_VERSION / "out"
-    products = {name: out / name for name in ("boot.bin", "u-boot.img", "u-boot-dtb.bin")}
+    products = {name: out / name for name in ("boot.bin", "u-boot.img", "u-boot-dtb.bin", "zynq-zed.dtb")}
     with _lock(base / ".lock"):
         if all(p.exists() for p in products.values()):
             return products
@@ -109,6 +110,7 @@ def uboot() -> dict[str, Path]:
             shutil.copy(src / "spl/boot.bin", tmp_out / "boot.bin")
             shutil.copy(src / "u-boot.img", tmp_out / "u-boot.img")
             shutil.copy(src / "u-boot-dtb.bin", tmp_out / "u-boot-dtb.bin")
+            shutil.copy(src / "arch/arm/dts/zynq-zed.dtb", tmp_out / "zynq-zed.dtb")  # the overlay's base tree
             out.parent.mkdir(parents=True, exist_ok=True)
             if out.exists():
                 shutil.rmtree(out)
