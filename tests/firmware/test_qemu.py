@@ -52,7 +52,7 @@ def test_recorded_scene_gives_the_poses_of_the_host_build(elfs, scene):
     with firmware.qemu(elfs["qemu"], replay) as ser:
         rx = firmware.Lines(ser)
         rx.until(lambda s: s == "blobtrack 0.2.0 ready")
-        ser.write(b"stream poses on\n")  # the replay starts with the first console byte
+        ser.write(b"stream poses on\n")  # the replay starts with the first console line
         lines = rx.until(lambda s: s.startswith("C 120 8") and
                          DBC.decode_message(0x120, bytes.fromhex(s.split()[3]))["frame"] == FRAMES - 1)
         assert "OK" in lines
@@ -133,7 +133,7 @@ def test_frames_at_a_high_rate_while_the_console_is_busy_lose_nothing(elfs, tmp_
     with firmware.qemu(elfs["qemu"], replay) as ser:
         rx = firmware.Lines(ser)
         rx.until(lambda s: s == "blobtrack 0.2.0 ready")
-        ser.write(burst)  # the replay starts with these bytes: frames and commands interleave
+        ser.write(burst)  # the replay starts with the first of these lines: frames and commands interleave
         lines = rx.until(lambda s: s.startswith("C 120 8") and
                          DBC.decode_message(0x120, bytes.fromhex(s.split()[3]))["frame"] == 59, timeout=60)
         lines += rx.command(b"get threshold")

@@ -7,7 +7,9 @@
  * every BT_REPLAY_PERIOD_US (private timer), its records' time stamps taken from the global
  * timer at release; the IP's level interrupt 61 is raised by setting it pending in the GIC
  * distributor while the window holds an item and control enables it. The replay waits for the
- * first byte on the console, so a test can switch streams on before the first frame.
+ * first complete line on the console (its LF), so a test can switch streams on before the first
+ * frame: the line is handled in the same main-loop pass, with interrupts masked, before the next
+ * timer tick can release a frame.
  * Replay image: u32 'RPLY', version 1, width, height, frames, frame period in microseconds
  * (0: BT_REPLAY_PERIOD_US); then per frame its item count
  * and the items: a kind word (1 region, 2 record) and 36 (region) or 11 (record) words. */

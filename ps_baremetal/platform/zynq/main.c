@@ -36,7 +36,8 @@ static int p_can_set_bitrate(void *ctx, uint32_t bitrate) {
 static size_t p_uart_read(void *ctx, uint8_t *buf, size_t max) {
     (void)ctx;
     const size_t n = uart_read(buf, max);
-    if (n) bt_replay_console_seen = 1;
+    for (size_t i = 0; i < n && !bt_replay_console_seen; i++) /* the first whole console line */
+        if (buf[i] == '\n') bt_replay_console_seen = 1;
     return n;
 }
 static size_t p_uart_write(void *ctx, const char *text, size_t len) { return (void)ctx, uart_write(text, len); }
