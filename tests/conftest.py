@@ -1,9 +1,16 @@
 # SPDX-License-Identifier: MIT
 import collections
+import os
 
 import numpy as np
 import pytest
 from blobtrack.model import RAW_FEATURES, region_key
+from hypothesis import settings
+
+# CI runs the property tests with a fixed seed (a submission's result must not depend on the draw);
+# local runs draw new examples each time, so they keep finding new edge cases
+settings.register_profile("ci", derandomize=True, deadline=None)
+settings.load_profile("ci" if os.environ.get("CI") else "default")
 
 
 def multiset(regions) -> collections.Counter:

@@ -100,16 +100,24 @@ DERIVED = ("cog_x", "cog_y", "wcog_x", "wcog_y", "cxx", "cyy", "cxy", "angle", "
            "octagon_area", "bbox_area", "octagon_pixels", "density", "solidity", "roundness")
 
 
-def build() -> Path:
-    """libbt.so from the library's sources (cached by their contents)."""
+def shared_library(kind: str, sources: list[Path], headers: list[Path], includes: list[Path],
+                   cflags: list[str] = CFLAGS) -> Path:
+    """A host build of C sources as a shared library for cffi, cached by their contents (and the
+    headers'); one helper for the library, libblobuio and the drivers under test."""
+    name = f"lib{kind}.so"
 
     def compile_lib(tmp: Path) -> None:
-        res = subprocess.run(["gcc", *CFLAGS, f"-I{LIB / 'include'}", *map(str, SOURCES), "-lm", "-o",
-                              str(tmp / "libbt.so")], check=False, capture_output=True, text=True)
+        res = subprocess.run(["gcc", *cflags, *[f"-I{i}" for i in includes], *map(str, sources), "-lm", "-o",
+                              str(tmp / name)], check=False, capture_output=True, text=True)
         if res.returncode != 0:
             raise SimulationError("gcc failed: " + res.stderr.strip()[-2000:])
 
-    return cached_build("clib", repr(CFLAGS).encode(), SOURCES + HEADERS, "libbt.so", compile_lib)
+    return cached_build(kind, repr(cflags).encode(), sources + headers, name, compile_lib)
+
+
+def build() -> Path:
+    """libbt.so from the library's sources (cached by their contents)."""
+    return shared_library("bt", SOURCES, HEADERS, [LIB / "include"])
 
 
 @cache

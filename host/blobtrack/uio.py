@@ -11,7 +11,6 @@ loaded with cffi). On the board: `Uio("blobtrack")`; in tests: `Uio("blobtrack",
 """
 from __future__ import annotations
 
-import subprocess
 from functools import cache
 from pathlib import Path
 from typing import Self
@@ -19,7 +18,8 @@ from typing import Self
 from cffi import FFI
 
 from . import regs
-from .rtl.ghdl import ROOT, SimulationError, cached_build
+from .clib import shared_library
+from .rtl.ghdl import ROOT
 
 SRC = [ROOT / "linux_driver/lib/source/blobuio.c"]
 HDRS = [ROOT / "linux_driver/lib/include/blobuio.h", ROOT / "ps_baremetal/include/bt_regs.h"]
@@ -50,16 +50,9 @@ class UioError(OSError):
 
 @cache
 def _lib():
-    def build(tmp: Path) -> None:
-        res = subprocess.run(["gcc", "-std=c11", "-Wall", "-Wextra", "-Werror", "-O2", "-fPIC", "-shared",
-                              *[f"-I{ROOT / i}" for i in INCLUDES], *map(str, SRC), "-o", str(tmp / "libblobuio.so")],
-                             check=False, capture_output=True, text=True)
-        if res.returncode != 0:
-            raise SimulationError("gcc failed: " + res.stderr[-2000:])
-
     ffi = FFI()
     ffi.cdef(_CDEF)
-    return ffi, ffi.dlopen(str(cached_build("blobuio", b"", SRC + HDRS, "libblobuio.so", build)))
+    return ffi, ffi.dlopen(str(shared_library("blobuio", SRC, HDRS, [ROOT / i for i in INCLUDES])))
 
 
 class Uio:

@@ -1,10 +1,9 @@
 # SPDX-License-Identifier: MIT
 """The firmware's CAN driver (platform/zynq/xcan.c, built for the host) against the model of the
 controller's documented behaviour (xcan_model.py)."""
-import subprocess
-
 import pytest
-from blobtrack.rtl.ghdl import ROOT, cached_build
+from blobtrack.clib import shared_library
+from blobtrack.rtl.ghdl import ROOT
 from cffi import FFI
 
 from tests.firmware.xcan_model import AFIR, AFMR, BRPR, ERROR, SR, XcanModel
@@ -29,11 +28,8 @@ int xcan_filter(xcan_dev *d, int32_t id);
 
 
 def _lib():
-    def build(tmp):
-        subprocess.run(["gcc", "-std=c11", "-Wall", "-Wextra", "-Werror", "-O2", "-fPIC", "-shared",
-                        f"-I{ROOT / 'ps_baremetal/lib/include'}", *map(str, SRC), "-o", str(tmp / "libxcan.so")],
-                       check=True)
-    return ffi.dlopen(str(cached_build("xcan", b"", SRC + HDRS, "libxcan.so", build)))
+    inc = [ROOT / "ps_baremetal/lib/include"]
+    return ffi.dlopen(str(shared_library("xcan", SRC, HDRS, inc)))
 
 
 LIB = _lib()

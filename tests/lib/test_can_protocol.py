@@ -45,12 +45,12 @@ def test_pose_encoded_in_c_decodes_with_cantools_and_the_second_decoder(robot, x
     assert msg.name == f"POSE_{robot}"
     d = msg.decode(frame_bytes(f))
     assert d["x"] == pytest.approx(x, abs=0.125) and d["y"] == pytest.approx(y, abs=0.125)
-    want_angle = round((angle % 360.0) / 0.1) % 3600 * 0.1
+    want_angle = math.floor((angle % 360.0) / 0.1 + 0.5) % 3600 * 0.1  # the encoder rounds half up
     assert d["angle"] == pytest.approx(want_angle, abs=1e-6)
     assert (d["counter"], d["lost"], d["initialising"], d["corrected"]) == (counter % 32, lost, init, corr)
     raw = frame_bytes(f)
     assert bits(raw, 0, 22, True) * 0.25 == d["x"] and bits(raw, 22, 22, True) * 0.25 == d["y"]
-    assert bits(raw, 44, 12) == round(d["angle"] / 0.1) and bits(raw, 56, 5) == counter % 32
+    assert bits(raw, 44, 12) == round(d["angle"] / 0.1) and bits(raw, 56, 5) == counter % 32  # exact tenths
     # and the C decoder reads back what it wrote
     back = ffi.new("bt_can_pose *")
     assert lib.bt_can_pose_decode(BASE, f, back) == 0
