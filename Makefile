@@ -29,7 +29,7 @@ $(STAMP): host/pyproject.toml scripts/setup.sh Makefile
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/blobtrack demo --frames 3
+	$(VENV)/bin/blobtrack demo --frames 60
 
 test: lint
 	$(PY) -m pytest -n $(JOBS) --dist load $(PYTEST_ARGS) tests

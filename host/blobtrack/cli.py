@@ -161,16 +161,25 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 
 
 @main.command()
-@click.option("--frames", type=click.IntRange(1), default=1, show_default=True)
+@click.option("--frames", type=click.IntRange(1), default=60, show_default=True)
+@click.option("--robots", type=click.IntRange(1, 8), default=3, show_default=True)
 @click.option("--seed", type=int, default=7, show_default=True)
-@click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True)
-def demo(frames, seed, engine) -> None:
-    """Moving LED spots through the synthesized core; regions against the ground truth."""
-    from .demo import run_demo
+@click.option("--regions", is_flag=True,
+              help="Only the core: moving LED spots, regions against the ground truth (no firmware).")
+@click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True,
+              help="With --regions: the netlist or the golden model.")
+def demo(frames, robots, seed, regions, engine) -> None:
+    """The whole system: robots -> camera -> synthesized IP -> firmware application -> CAN poses."""
     from .rtl import SimulationError
 
     try:
-        sys.exit(run_demo(frames=frames, seed=seed, engine=engine))
+        if regions:
+            from .demo import run_demo
+
+            sys.exit(run_demo(frames=frames, seed=seed, engine=engine))
+        from .twin_demo import run_twin_demo
+
+        sys.exit(run_twin_demo(frames=frames, robots=robots, seed=seed))
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None
 

@@ -78,7 +78,8 @@ def test_bad_input_gives_one_line_and_nonzero_exit(tmp_path, args, msg):
 
 
 def test_demo_prints_region_table_against_truth():
-    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "1"], check=False, capture_output=True,
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--regions", "--frames", "1"], check=False,
+                         capture_output=True,
                          text=True)
     assert res.returncode == 0, res.stderr
     assert "truth_x" in res.stdout and "worst weighted-centre error" in res.stdout
@@ -104,3 +105,14 @@ def test_rtl_run_gives_the_same_json_as_model_run(tmp_path):
         assert fr["status"]["regions"] == fm["status"]["regions"]
         assert fr["status"]["dropped_by_filter"] == fm["status"]["dropped_by_filter"]
         assert fr["status"]["overflow"] is False
+
+
+def test_demo_runs_the_whole_system_and_prints_its_summary():
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "7"], check=False,
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    out = res.stdout
+    assert "camera -> netlist (bt_axi_blob) -> firmware application -> CAN -> DBC" in out
+    assert "7 of 7" in out and "3 of 3, identities stable: True" in out and "lost updates         0" in out
+    err = float(out.split("pose error")[1].split("max")[1].split()[0])
+    assert err < 0.5

@@ -1,0 +1,137 @@
+# SPDX-License-Identifier: MIT
+"""The digital twin's core: the firmware's application (the same C sources as the ARM build) on the
+Verilator model of the synthesized bt_axi_blob, driven frame by frame (pl/verilator/bt_twin.cpp).
+Every register access of the application is an AXI4-Lite transaction on the netlist; its interrupt
+handler runs while irq_region is high. CAN frames come back as the DBC's messages."""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Self
+
+import numpy as np
+
+from .hostinfo import cpu_model
+from .images import write_pgm
+from .rtl.files import AXI_FILES, RTL_FILES
+from .rtl.ghdl import ROOT, SimulationError, _run, build_dir, cached_build
+
+C_SOURCES = sorted((ROOT / "ps_baremetal/lib/source").glob("*.c")) + [ROOT / "ps_baremetal/app/source/bt_app.c"]
+INCLUDES = [ROOT / p for p in ("ps_baremetal/include", "ps_baremetal/lib/include", "ps_baremetal/app/include")]
+HARNESS = ROOT / "pl/verilator/bt_twin.cpp"
+
+
+@dataclass(frozen=True)
+class TwinSize:
+    width: int = 752
+    height: int = 480
+
+    @property
+    def generics(self) -> dict[str, int]:
+        return {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
+                "JQ_DEPTH_G": max(self.width // 8, 32), "FIFO_DEPTH_G": 64}
+
+
+def build(size: TwinSize = TwinSize()) -> Path:
+    for tool in ("ghdl", "verilator", "g++", "gcc"):
+        if shutil.which(tool) is None:
+            raise SimulationError(f"{tool} is not installed (run `make setup`)")
+    files = [ROOT / f for f in RTL_FILES + AXI_FILES] + C_SOURCES + [HARNESS] + \
+        sorted(p for i in INCLUDES for p in i.glob("*.h"))
+
+    def compile_twin(tmp: Path) -> None:
+        work = tmp / "ghdl"
+        work.mkdir()
+        for f in RTL_FILES + AXI_FILES:
+            _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], tmp)
+        res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}",
+                    *[f"-g{k}={v}" for k, v in size.generics.items()], "--out=verilog", "bt_axi_blob"], tmp)
+        (tmp / "bt_twin.v").write_text(res.stdout)
+        objs = []
+        for c in C_SOURCES:  # the application and library as C11, as on the ARM
+            o = tmp / (c.stem + ".o")
+            _run(["gcc", "-std=c11", "-Wall", "-Wextra", "-Werror", "-O2", "-c", *[f"-I{i}" for i in INCLUDES],
+                  str(c), "-o", str(o)], tmp)
+            objs.append(str(o))
+        _run(["ar", "rcs", str(tmp / "libbtapp.a"), *objs], tmp)
+        _run(["verilator", "--cc", str(tmp / "bt_twin.v"), "--top-module", "bt_axi_blob", "--prefix", "Vbt_twin",
+              "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint",
+              "-Wno-style", "--build", "-j", "2", "--exe", str(HARNESS),
+              "-CFLAGS", " ".join(["-march=native", *[f"-I{i}" for i in INCLUDES]]),
+              "-LDFLAGS", f"{tmp / 'libbtapp.a'} -lm", "-MAKEFLAGS", "OPT_FAST=-O2 OPT_GLOBAL=-O2",
+              "-o", "bt_twin", "--Mdir", str(tmp / "obj")], tmp, timeout=3600)
+        shutil.copy(tmp / "obj" / "bt_twin", tmp / "bt_twin")
+
+    key = repr((size, cpu_model())).encode()
+    return cached_build("twin", key, files, "bt_twin", compile_twin)
+
+
+@dataclass
+class Twin:
+    """A running twin process; feed frames and console lines, collect what the application sends."""
+
+    size: TwinSize = TwinSize()
+    can: list[tuple[int, bytes]] = field(default_factory=list)
+    console: list[str] = field(default_factory=list)
+    clocks: int = 0
+    bus_errors: int = 0
+
+    def __post_init__(self) -> None:
+        self._dir = tempfile.TemporaryDirectory(dir=build_dir())
+        self._proc = subprocess.Popen([str(build(self.size))], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                      text=True, bufsize=1)
+        self._collect()
+
+    def _collect(self) -> list[str]:
+        out = []
+        for line in self._proc.stdout:
+            line = line.rstrip("\n")
+            if line.startswith("D "):
+                parts = line.split()
+                self.clocks = int(parts[1])
+                if len(parts) > 2:
+                    self.bus_errors = int(parts[2])
+                return out
+            if m := re.fullmatch(r"C ([0-9A-F]{3}) ([0-8]) ([0-9A-F]*)", line):
+                self.can.append((int(m.group(1), 16), bytes.fromhex(m.group(3))))
+            elif line.startswith("U "):
+                self.console.append(line[2:])
+                out.append(line[2:])
+        raise SimulationError(f"the twin stopped (exit {self._proc.wait()})")
+
+    def _cmd(self, line: str) -> list[str]:
+        self._proc.stdin.write(line + "\n")
+        self._proc.stdin.flush()
+        return self._collect()
+
+    def frame(self, image: np.ndarray, hblank: int = 8, vblank: int = 200) -> None:
+        path = Path(self._dir.name) / "frame.pgm"
+        write_pgm(path, np.ascontiguousarray(image, dtype=np.uint8))
+        self._cmd(f"frame {path} {hblank} {vblank}")
+
+    def uart(self, line: str) -> list[str]:
+        """A console line; its reply (up to OK or ERR)."""
+        return self._cmd(f"uart {line}")
+
+    def can_send(self, ident: int, data: bytes) -> None:
+        self._cmd(f"can {ident:03X} {data.hex().upper()}")
+
+    def run(self, clocks: int) -> None:
+        self._cmd(f"run {clocks}")
+
+    def close(self) -> None:
+        if self._proc.poll() is None:
+            self._proc.stdin.write("quit\n")
+            self._proc.stdin.flush()
+            self._proc.wait(timeout=30)
+        self._dir.cleanup()
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
