@@ -57,6 +57,8 @@ typedef struct { int reinit, status, config_changed; } bt_can_actions;
 void bt_can_pose_encode(uint32_t base_id, const bt_can_pose *p, bt_can_frame *f);
 int bt_can_pose_decode(uint32_t base_id, const bt_can_frame *f, bt_can_pose *p);
 void bt_can_status_encode(const bt_can_frame_status *s, bt_can_frame *f);
+typedef struct { uint32_t tec, rec, errors, bus_off, tx_dropped, unknown, uart_errors; } bt_can_tracker_status;
+void bt_can_tracker_encode(const bt_can_tracker_status *s, bt_can_frame *f);
 int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *reply, bt_can_actions *act);
 
 typedef struct { double x, y, size; } bt_track_point;

@@ -133,7 +133,7 @@ def test_roi_reinit_status_and_malformed_commands():
     _, r, act = send(cfg, 0x080, bytes([7]))
     assert r["result"] == 0 and act.reinit
     _, r, act = send(cfg, 0x080, bytes([8]))
-    assert r["result"] == 0 and act.status
+    assert r["result"] == 0 and act.status  # the application then sends FRAME_STATUS and TRACKER_STATUS
     before = snapshot(cfg)
     for data, result in ((bytes([200, 1, 2]), 1), (bytes([0]), 1), (bytes([2, 1]), 3), (b"", 3)):
         handled, r, _ = send(cfg, 0x080, data)
@@ -150,3 +150,19 @@ def test_dbc_layout_is_the_one_the_docs_promise():
     assert [m.frame_id for m in DBC.messages if m.name.startswith("POSE_")] == list(range(BASE, BASE + 16))
     assert DBC.get_message_by_name("COMMAND").frame_id == 0x080 and DBC.get_message_by_name("REPLY").frame_id == 0x081
     assert DBC.get_message_by_name("FRAME_STATUS").frame_id == 0x120
+    assert DBC.get_message_by_name("TRACKER_STATUS").frame_id == 0x121
+
+
+@settings(max_examples=200, deadline=None)
+@given(vals=st.lists(st.integers(0, 2**32 - 1), min_size=7, max_size=7))
+def test_tracker_status_encoded_in_c_decodes_with_cantools(vals):
+    names = ("tec", "rec", "errors", "bus_off", "tx_dropped", "unknown", "uart_errors")
+    s = ffi.new("bt_can_tracker_status *", dict(zip(names, vals)))
+    f = ffi.new("bt_can_frame *")
+    lib.bt_can_tracker_encode(s, f)
+    d = DBC.decode_message(f.id, frame_bytes(f))
+    lim = dict(zip(names, (255, 255, 65535, 255, 255, 255, 255)))
+    assert d == {"tec": min(vals[0], 255), "rec": min(vals[1], 255), "can_errors": min(vals[2], 65535),
+                 "bus_off": min(vals[3], 255), "tx_dropped": min(vals[4], 255), "unknown": min(vals[5], 255),
+                 "uart_errors": min(vals[6], lim["uart_errors"])}
+    assert f.id == 0x121 and bits(frame_bytes(f), 16, 16) == min(vals[2], 65535)

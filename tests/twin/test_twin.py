@@ -28,6 +28,7 @@ def run():
         frames = list(twin.can)
         reply = twin.uart("get threshold")
         twin.can_send(0x080, DBC.encode_message("COMMAND", {"cmd": 1, "threshold": 90}))
+        twin.can_send(0x080, bytes([8]))  # request status (a command without data)
         after_can = twin.can[len(frames):]
         console_after = twin.uart("get threshold")
         bad = twin.uart("set threshold 300")
@@ -70,7 +71,11 @@ def test_poses_on_can_match_the_ground_truth(run):
 
 def test_configuration_over_can_and_the_console(run):
     replies = [DBC.decode_message(i, d) for i, d in run["after_can"] if i == 0x081]
-    assert replies == [{"reply_cmd": 1, "result": 0, "value": 90}]
+    assert replies == [{"reply_cmd": 1, "result": 0, "value": 90}, {"reply_cmd": 8, "result": 0, "value": 0}]
+    ids = [i for i, _ in run["after_can"]]
+    assert ids == [0x081, 0x081, 0x120, 0x121]  # the status request: its reply, then the two status messages
+    tracker = DBC.decode_message(0x121, run["after_can"][3][1])
+    assert tracker["unknown"] == 0 and tracker["tx_dropped"] == 0
     assert run["console_after"] == ["threshold 90", "OK"]
     assert run["bad"][-1].startswith("ERR 2")
     # the next frame ran with the new threshold in the IP: the same LED spots have more pixels above 90

@@ -33,6 +33,8 @@ typedef struct {
     size_t (*uart_write)(void *ctx, const char *text, size_t len);
     /* a free-running time stamp in nanoseconds */
     uint64_t (*time_ns)(void *ctx);
+    /* UART receive errors (framing, parity, overrun) since start (may be NULL) */
+    uint32_t (*uart_errors)(void *ctx);
 } bt_platform;
 
 #ifdef __cplusplus

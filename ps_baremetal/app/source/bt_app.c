@@ -218,10 +218,15 @@ void bt_app_poll(bt_app *a) {
                                            rd(a, BT_REGS_FIFO_DROPPED_ADDR)};
             bt_can_status_encode(&s, &reply);
             can_send(a, &reply);
+            const bt_can_tracker_status ts = {a->cnt.tec, a->cnt.rec, a->cnt.can_errors, a->cnt.can_bus_off,
+                                              a->cnt.can_tx_dropped, a->cnt.can_unknown, a->cnt.uart_errors};
+            bt_can_tracker_encode(&ts, &reply);
+            can_send(a, &reply);
         }
     }
     if (a->plat->can_status)
         a->plat->can_status(a->plat->ctx, &a->cnt.tec, &a->cnt.rec, &a->cnt.can_errors, &a->cnt.can_bus_off);
+    if (a->plat->uart_errors) a->cnt.uart_errors = a->plat->uart_errors(a->plat->ctx);
     if (a->con.config_changed) {
         a->con.config_changed = 0;
         const uint32_t robots = a->trk.cfg.robots;

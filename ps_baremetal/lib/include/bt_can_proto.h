@@ -36,6 +36,15 @@ typedef struct {
     uint32_t fifo_dropped;     /* saturated at 255 */
 } bt_can_frame_status;
 
+typedef struct {
+    uint32_t tec, rec;                 /* the controller's error counters (8 bits each) */
+    uint32_t errors, bus_off;          /* error interrupts, bus-off events (saturated at 65535, 255) */
+    uint32_t tx_dropped, unknown;      /* frames the transmit queue refused, unknown frames received (255) */
+    uint32_t uart_errors;              /* UART framing/parity/overrun errors (255) */
+} bt_can_tracker_status;
+
+enum { BT_CAN_ID_TRACKER = 0x121 };
+
 enum {
     BT_CMD_SET_THRESHOLD = 1, BT_CMD_SET_MIN_COUNT = 2, BT_CMD_SET_MAX_COUNT = 3, BT_CMD_SET_ROI_START = 4,
     BT_CMD_SET_ROI_END = 5, BT_CMD_SET_ROBOTS = 6, BT_CMD_REINIT = 7, BT_CMD_STATUS = 8, BT_CMD_SET_WEIGHT = 9
@@ -53,6 +62,7 @@ void bt_can_pose_encode(uint32_t base_id, const bt_can_pose *p, bt_can_frame *f)
 /* 0, or -1 when the frame is not a pose of this base (wrong identifier or DLC) */
 int bt_can_pose_decode(uint32_t base_id, const bt_can_frame *f, bt_can_pose *p);
 void bt_can_status_encode(const bt_can_frame_status *s, bt_can_frame *f);
+void bt_can_tracker_encode(const bt_can_tracker_status *s, bt_can_frame *f);
 
 /* Handle a frame received on the bus. Returns 1 and fills *reply when it was a COMMAND (every
  * command gets a reply; an invalid one changes nothing), 0 when the frame is not for the tracker

@@ -73,6 +73,16 @@ void bt_can_status_encode(const bt_can_frame_status *s, bt_can_frame *f) {
     put_u64(f->data, v);
 }
 
+void bt_can_tracker_encode(const bt_can_tracker_status *s, bt_can_frame *f) {
+    const uint64_t v = place(satu(s->tec, 255), 0, 8) | place(satu(s->rec, 255), 8, 8) |
+                       place(satu(s->errors, 65535), 16, 16) | place(satu(s->bus_off, 255), 32, 8) |
+                       place(satu(s->tx_dropped, 255), 40, 8) | place(satu(s->unknown, 255), 48, 8) |
+                       place(satu(s->uart_errors, 255), 56, 8);
+    f->id = BT_CAN_ID_TRACKER;
+    f->dlc = 8;
+    put_u64(f->data, v);
+}
+
 static void reply(bt_can_frame *f, uint32_t cmd, uint32_t result, uint32_t value) {
     f->id = BT_CAN_ID_REPLY;
     f->dlc = 8;
