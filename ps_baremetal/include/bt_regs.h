@@ -9,6 +9,8 @@
 
 #include <stdint.h>
 
+// Value of register constant 'ip_id'.
+#define BT_REGS_IP_ID (1112297282)
 // Value of register constant 'result_kind_none'.
 #define BT_REGS_RESULT_KIND_NONE (0)
 // Value of register constant 'result_kind_region'.

@@ -101,7 +101,7 @@ bt_uio_status bt_uio_open(bt_uio *u, const char *name, const char *root) {
     if (fake) close(map_fd);
     if (m == MAP_FAILED) return fail(u, BT_UIO_MMAP);
     u->regs = m;
-    if (bt_uio_read(u, BT_REGS_ID_ADDR) != 0x424C4F42u) return fail(u, BT_UIO_ID);
+    if (bt_uio_read(u, BT_REGS_ID_ADDR) != (uint32_t)BT_REGS_IP_ID) return fail(u, BT_UIO_ID);
     u->version = bt_uio_read(u, BT_REGS_VERSION_ADDR);
     if ((u->version & BT_REGS_VERSION_MAJOR_MASK) >> BT_REGS_VERSION_MAJOR_SHIFT != 0) return fail(u, BT_UIO_VERSION);
     return BT_UIO_OK;

@@ -135,6 +135,7 @@ package bt_regs_pkg is
   constant BT_RESULT_KIND_REGIONS_WAITING_WIDTH_C : natural := 16;
   constant BT_RESULT_BASE_ADDR_C : natural := 92;
   constant BT_RESULT_LENGTH_C : natural := 36;
+  constant BT_IP_ID_C : natural := 1112297282;
   constant BT_RESULT_KIND_NONE_C : natural := 0;
   constant BT_RESULT_KIND_REGION_C : natural := 1;
   constant BT_RESULT_KIND_FRAME_C : natural := 2;

@@ -79,7 +79,7 @@ bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_wid
     a->plat = plat;
     bt_config_defaults(&a->cfg);
     bt_console_init(&a->con, &a->cfg, &a->cnt, console_write, a, "0.2.0");
-    if (rd(a, BT_REGS_ID_ADDR) != 0x424C4F42u) return BT_APP_NO_IP;
+    if (rd(a, BT_REGS_ID_ADDR) != BT_REGS_IP_ID) return BT_APP_NO_IP;
     if (FIELD(rd(a, BT_REGS_VERSION_ADDR), VERSION_MAJOR) != 0) return BT_APP_VERSION;
     const uint32_t size = rd(a, BT_REGS_SIZE_ADDR);
     a->ip_width = FIELD(size, SIZE_MAX_WIDTH);

@@ -113,7 +113,7 @@ uint32_t bt_ip_read(uint32_t off) {
     if (rp.bad) return 0; /* no replay image: no IP (the id does not read 'BLOB') */
     if (off >= BT_REGS_RESULT_WORD_ADDR(0) && kind() == BT_REGS_RESULT_KIND_REGION && off <= BT_REGS_RESULT_WORD_ADDR(REGION_W - 1))
         return rp.item[rp.tail % MAX_ITEMS][1 + (off - BT_REGS_RESULT_WORD_ADDR(0)) / 4]; /* the common case first */
-    if (off == BT_REGS_ID_ADDR) return 0x424C4F42u;
+    if (off == BT_REGS_ID_ADDR) return BT_REGS_IP_ID;
     if (off == BT_REGS_VERSION_ADDR) return 0x00000200u;
     if (off == BT_REGS_SIZE_ADDR) return rp.width | rp.height << 16;
     if (off == BT_REGS_CYCLE_COUNTER_ADDR) return cycles();
