@@ -66,7 +66,7 @@ void bt_app_apply_config(bt_app *a) {
     const bt_config *c = &a->cfg;
     wr(a, BT_REGS_THRESHOLD_ADDR, c->threshold);
     wr(a, BT_REGS_WEIGHT_MODE_ADDR, c->weight_offset);
-    wr(a, BT_REGS_MAX_COUNT_ADDR, 0xFFFFFFFFu); /* min and max clamp each other: widen first */
+    wr(a, BT_REGS_MAX_COUNT_ADDR, UINT32_MAX); /* min and max clamp each other: widen first */
     wr(a, BT_REGS_MIN_COUNT_ADDR, c->min_count);
     wr(a, BT_REGS_MAX_COUNT_ADDR, c->max_count);
     wr(a, BT_REGS_CAMERA_FORMAT_ADDR, c->line_width);
@@ -180,7 +180,7 @@ int bt_app_on_ip_irq(bt_app *a, int max_items) {
             n++;
             const uint64_t t1 = a->plat->time_ns(a->plat->ctx);
             a->frame_ns += t1 - t0;
-            bt_console_timing(&a->con, frame, (uint32_t)(a->frame_ns > 0xFFFFFFFFu ? 0xFFFFFFFFu : a->frame_ns),
+            bt_console_timing(&a->con, frame, (uint32_t)(a->frame_ns > UINT32_MAX ? UINT32_MAX : a->frame_ns),
                               a->frame_regions, a->frame_poses);
             a->frame_ns = 0, a->frame_regions = a->frame_poses = 0;
             t0 = a->plat->time_ns(a->plat->ctx); /* the report itself is not counted */

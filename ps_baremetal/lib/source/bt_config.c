@@ -16,7 +16,7 @@ void bt_config_defaults(bt_config *c) {
     memset(c, 0, sizeof *c);
     c->threshold = 128;
     c->min_count = 1;
-    c->max_count = 0xFFFFFFFFu;
+    c->max_count = UINT32_MAX;
     c->roi_x1 = 65535;
     c->roi_y1 = 65535;
     c->dist_cx = 376;  /* the centre of the thesis' 752 x 480 camera */

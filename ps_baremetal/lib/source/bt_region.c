@@ -21,12 +21,14 @@ typedef struct {
     uint64_t hi, lo;
 } u128;
 
+#define LO32 ((uint64_t)UINT32_MAX) /* the low half of a 64-bit word */
+
 static u128 mul64(uint64_t a, uint64_t b) {
-    const uint64_t a0 = a & 0xFFFFFFFFu, a1 = a >> 32, b0 = b & 0xFFFFFFFFu, b1 = b >> 32;
+    const uint64_t a0 = a & LO32, a1 = a >> 32, b0 = b & LO32, b1 = b >> 32;
     const uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
-    const uint64_t mid = (p00 >> 32) + (p01 & 0xFFFFFFFFu) + (p10 & 0xFFFFFFFFu);
+    const uint64_t mid = (p00 >> 32) + (p01 & LO32) + (p10 & LO32);
     u128 r;
-    r.lo = (mid << 32) | (p00 & 0xFFFFFFFFu);
+    r.lo = (mid << 32) | (p00 & LO32);
     r.hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
     return r;
 }
