@@ -96,8 +96,7 @@ void bt_console_input(bt_console *c, const uint8_t *bytes, size_t n);
 void bt_console_pose(bt_console *c, const bt_pose *p, double x_um, double y_um, double angle_deg);
 void bt_console_timing(bt_console *c, uint32_t frame, uint32_t ns, uint32_t regions, uint32_t poses);
 """
-PARAMS = ("threshold", "weight", "min_count", "max_count", "roi", "line_width", "distortion_c", "distortion_k",
-          "pixel_pitch", "can_bitrate", "can_base", "robots", "led_spacing", "lost_limit", "roi_half")
+
 DERIVED = ("cog_x", "cog_y", "wcog_x", "wcog_y", "cxx", "cyy", "cxy", "angle", "l1", "l2", "aspect", "elongation",
            "octagon_area", "bbox_area", "octagon_pixels", "density", "solidity", "roundness")
 
@@ -155,6 +154,16 @@ def from_words(words: list[int]) -> dict:
     return {name: int(getattr(raw, name)) for name in RAW_FEATURES}
 
 
+@cache
+def param_names() -> tuple[str, ...]:
+    """The parameters of bt_config, in their order, as the C library names them (bt_param_name)."""
+    ffi, lib = _lib()
+    names = []
+    while (name := ffi.string(lib.bt_param_name(len(names))).decode()) != "?":
+        names.append(name)
+    return tuple(names)
+
+
 def ffi_lib():
     """The cffi handle and the loaded library (for tests that drive the C structures directly)."""
     return _lib()
@@ -189,7 +198,7 @@ class Console:
         """Every parameter as the C store holds it (not through the console)."""
         out = {}
         v = self.ffi.new("bt_values *")
-        for i, name in enumerate(PARAMS):
+        for i, name in enumerate(param_names()):
             self.lib.bt_config_get(self.cfg, i, v)
             out[name] = tuple(v.v[k] for k in range(v.n))
         return out

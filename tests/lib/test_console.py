@@ -30,7 +30,7 @@ INVALID = {  # one out-of-range value set per parameter
 
 
 def test_every_parameter_is_documented_settable_and_read_back():
-    assert set(VALID) == set(clib.PARAMS) == set(INVALID)
+    assert set(VALID) == set(clib.param_names()) == set(INVALID)
     c = clib.Console()
     for name, (values, shown) in VALID.items():
         assert f"`{name}`" in PROTOCOL, f"{name} missing in docs/protocol.md"
@@ -87,7 +87,7 @@ def test_bytes_in_any_split_and_crlf():
     assert c.line("get robots") == ["robots 3", "OK"]
 
 
-WORDS = ["set", "get", "help", "status", "reinit", "stream", "version", "all", "on", "off", "poses", *clib.PARAMS]
+WORDS = ["set", "get", "help", "status", "reinit", "stream", "version", "all", "on", "off", "poses", *clib.param_names()]
 garbage = st.one_of(
     st.binary(max_size=160).map(lambda b: b.replace(b"\n", b"")),
     st.lists(st.sampled_from(WORDS) | st.from_regex(r"[-+]?[0-9.eE]{0,8}", fullmatch=True)

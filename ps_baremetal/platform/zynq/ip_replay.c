@@ -61,7 +61,7 @@ static uint32_t kind(void) {
     return rp.item[rp.tail % MAX_ITEMS][0] == 2 ? BT_REGS_RESULT_KIND_FRAME : BT_REGS_RESULT_KIND_REGION;
 }
 
-static void raise(void) {
+static void raise_irq(void) {
     const uint32_t ctl = rp.regs[BT_REGS_CONTROL_INDEX];
     if (kind() != BT_REGS_RESULT_KIND_NONE && (ctl & BT_REGS_CONTROL_ENABLE_MASK) &&
         (ctl & BT_REGS_CONTROL_IRQ_REGION_ENABLE_MASK))
@@ -75,7 +75,7 @@ static void release(void *ctx) {
         rp.started = 1;
     }
     if (rp.bad || rp.next_frame >= rp.frames || !(rp.regs[BT_REGS_CONTROL_INDEX] & BT_REGS_CONTROL_ENABLE_MASK)) {
-        raise();
+        raise_irq();
         return;
     }
     const uint32_t n = *rp.cursor++;
@@ -88,7 +88,7 @@ static void release(void *ctx) {
         }
     }
     rp.next_frame++;
-    raise();
+    raise_irq();
 }
 
 void bt_ip_init(void);
@@ -143,6 +143,6 @@ void bt_ip_write(uint32_t off, uint32_t v) {
         return;
     }
     if (idx < BT_REGS_NUM_REGS && off < BT_REGS_RESULT_WORD_ADDR(0)) rp.regs[idx] = v;
-    if (off == BT_REGS_CONTROL_ADDR) raise();
+    if (off == BT_REGS_CONTROL_ADDR) raise_irq();
 }
 
