@@ -120,7 +120,8 @@ static void region(bt_app *a) {
     p->size = (double)n;
 }
 
-static void record(bt_app *a) {
+/* a frame record; returns its frame number */
+static uint32_t record(bt_app *a) {
     uint32_t w[BT_REGS_RECORD_CYCLE_DONE_WORD + 1] = {0};
     for (uint32_t i = 0; i <= BT_REGS_RECORD_CYCLE_DONE_WORD; i++) w[i] = rd(a, BT_REGS_RESULT_WORD_ADDR(i));
     const uint32_t frame = w[BT_REGS_RECORD_FRAME_WORD], flags = w[BT_REGS_RECORD_FLAGS_WORD];
@@ -163,6 +164,7 @@ static void record(bt_app *a) {
     }
     a->n_pts = 0;
     a->pts_frame = frame + 1;
+    return frame;
 }
 
 int bt_app_on_ip_irq(bt_app *a, int max_items) {
@@ -174,8 +176,7 @@ int bt_app_on_ip_irq(bt_app *a, int max_items) {
             region(a);
             a->frame_regions++;
         } else if (kind == BT_REGS_RESULT_KIND_FRAME) {
-            const uint32_t frame = rd(a, BT_REGS_RESULT_WORD_ADDR(BT_REGS_RECORD_FRAME_WORD));
-            record(a);
+            const uint32_t frame = record(a);
             wr(a, BT_REGS_COMMAND_ADDR, BT_REGS_COMMAND_POP_MASK);
             n++;
             const uint64_t t1 = a->plat->time_ns(a->plat->ctx);
