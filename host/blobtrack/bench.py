@@ -2,6 +2,7 @@
 """`blobtrack bench`: how fast the engines simulate, printed with the machine they ran on."""
 from __future__ import annotations
 
+import json
 import os
 import platform
 import time
@@ -11,6 +12,7 @@ import click
 from .hostinfo import cpu_model
 from .images import random_objects, salt_pepper
 from .model import Config, run_frame
+from .rtl.ghdl import build_dir
 
 
 def machine() -> str:
@@ -65,6 +67,9 @@ def run_bench(frames: int = 3, ghdl: bool = True) -> None:
                    f"{s[1]['regions']} regions a frame: median {sorted(x['instructions'] for x in s)[len(s) // 2]}, "
                    f"worst {worst} per frame")
     m = isr_model(samples)
+    out = build_dir() / "bench"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "isr.json").write_text(json.dumps({"machine": machine(), **m}, indent=1))  # the demo's summary shows it
     click.echo(f"  fit over {len(samples)} frames: {m['base']:.0f} + {m['per_region']:.0f} x regions + "
                f"{m['per_pose']:.0f} x poses instructions per frame (goal: <= 2000 per region with its pose share)")
     for robots in (1, 3, 8):

@@ -161,15 +161,41 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 
 
 @main.command()
-@click.option("--frames", type=click.IntRange(1), default=60, show_default=True)
-@click.option("--robots", type=click.IntRange(1, 8), default=3, show_default=True)
-@click.option("--seed", type=int, default=7, show_default=True)
+@click.option("--frames", type=click.IntRange(1), default=1500, show_default=True)
+@click.option("--robots", type=click.IntRange(1, 16), default=3, show_default=True)
+@click.option("--scene", type=click.Choice(["mixed", "circles", "square", "lines", "random", "crossing"]),
+              default="mixed", show_default=True,
+              help="Trajectories: mixed = the square of thesis fig. 5.16, two robots passing close, circles, ...")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--sensor", type=click.Choice(["752x480", "2592x1944"]), default="752x480", show_default=True,
+              help="The thesis' robot camera (6 um pixels) or its 5-Mpixel camera (2.2 um).")
+@click.option("--k", "k", type=click.FloatRange(-1e-6, 1e-6), default=1e-7, show_default=True,
+              help="Barrel distortion k of the lens (1/px^2, eq. 5.6); the firmware is configured with it.")
+@click.option("--exposure", type=click.FloatRange(1, 10000), default=20.0, show_default=True, help="Exposure, us.")
+@click.option("--noise", type=click.FloatRange(0, 50), default=2.0, show_default=True, help="Read noise, DN.")
+@click.option("--hblank", type=click.IntRange(0, 100000), default=8, show_default=True, help="Line blanking, clocks.")
+@click.option("--vblank", type=click.IntRange(0, 10_000_000), default=200, show_default=True,
+              help="Frame blanking, clocks.")
+@click.option("--pixel-rate", type=click.FloatRange(0.01, 3.0), default=3.0, show_default=True,
+              help="Camera pixels per 100 MHz clock (3: the IP's full rate).")
+@click.option("--no-readout-window", is_flag=True, help="Stream whole frames; the IP's ROI filter selects.")
+@click.option("--can", "can_if", type=click.Choice(["virtual", "udp_multicast"]), default="virtual", show_default=True,
+              help="python-can interface of the bus (udp_multicast: other processes can listen and send commands).")
+@click.option("--channel", default=None, help="Bus channel (virtual: a name; udp_multicast: a multicast group).")
+@click.option("--closed-loop", is_flag=True, help="A controller on the bus drives the robots along squares (eq. 5.10).")
+@click.option("--speed", type=click.FloatRange(0.01, 10), default=1.0, show_default=True, help="Robot speed factor.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("build/demo"),
+              show_default=True, help="Where the pictures go.")
+@click.option("--html", is_flag=True, help="Also a one-page report.html with the table and the pictures.")
+@click.option("--no-plots", is_flag=True)
 @click.option("--regions", is_flag=True,
               help="Only the core: moving LED spots, regions against the ground truth (no firmware).")
 @click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True,
               help="With --regions: the netlist or the golden model.")
-def demo(frames, robots, seed, regions, engine) -> None:
+def demo(frames, robots, scene, seed, sensor, k, exposure, noise, hblank, vblank, pixel_rate, no_readout_window,
+         can_if, channel, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
     """The whole system: robots -> camera -> synthesized IP -> firmware application -> CAN poses."""
+    from .link import LinkError
     from .rtl import SimulationError
 
     try:
@@ -177,11 +203,19 @@ def demo(frames, robots, seed, regions, engine) -> None:
             from .demo import run_demo
 
             sys.exit(run_demo(frames=frames, seed=seed, engine=engine))
-        from .twin_demo import run_twin_demo
+        from .twin import CameraTiming
+        from .twin_demo import DemoConfig, run_twin_demo
 
-        sys.exit(run_twin_demo(frames=frames, robots=robots, seed=seed))
+        cfg = DemoConfig(frames=frames, robots=robots, scene=scene, seed=seed, sensor=sensor, k=k,
+                         exposure_us=exposure, read_noise=noise,
+                         camera=CameraTiming(hblank, vblank, pixel_rate, not no_readout_window),
+                         can=can_if, channel=channel, closed_loop=closed_loop, speed=speed)
+        sys.exit(run_twin_demo(cfg, out_dir, html=html, plots=not no_plots))
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None
+    except LinkError as exc:
+        click.echo(f"Error: {exc}", err=True)
+        sys.exit(int(exc.code))
 
 
 @main.command()

@@ -5,6 +5,7 @@ Every register access of the application is an AXI4-Lite transaction on the netl
 handler runs while irq_region is high. CAN frames come back as the DBC's messages."""
 from __future__ import annotations
 
+import math
 import re
 import shutil
 import subprocess
@@ -70,11 +71,46 @@ def build(size: TwinSize = TwinSize()) -> Path:
     return cached_build("twin", key, files, "bt_twin", compile_twin)
 
 
+@dataclass(frozen=True)
+class CameraTiming:
+    """The twin's camera (bt_twin.cpp): blanking in clocks of the 100 MHz core clock, the pixel rate
+    in pixels a clock (3: the core's full rate), and whether the application may set a readout
+    window (False: every frame is the whole sensor and the IP's ROI filter selects)."""
+    hblank: int = 8
+    vblank: int = 200
+    rate: float = 3.0
+    readout: bool = True
+
+    def frame_clocks(self, width: int, height: int) -> int:
+        """The clocks a window of width x height takes, blanking included (as the model streams it)."""
+        beats = -(-width // 3)
+        return 1 + height * (math.ceil(beats * 3 / self.rate) + self.hblank) + self.vblank
+
+
+@dataclass(frozen=True)
+class Exposure:
+    """A frame's readout window (inclusive sensor pixels) and the clock its readout started."""
+    x0: int
+    y0: int
+    x1: int
+    y1: int
+    clock: int
+
+    @property
+    def window(self) -> tuple[int, int, int, int]:
+        return self.x0, self.y0, self.x1, self.y1
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.y1 - self.y0 + 1, self.x1 - self.x0 + 1
+
+
 @dataclass
 class Twin:
     """A running twin process; feed frames and console lines, collect what the application sends."""
 
     size: TwinSize = TwinSize()
+    camera: CameraTiming = CameraTiming()
     can: list[tuple[int, bytes]] = field(default_factory=list)
     console: list[str] = field(default_factory=list)
     clocks: int = 0
@@ -84,7 +120,10 @@ class Twin:
         self._dir = tempfile.TemporaryDirectory(dir=build_dir())
         self._proc = subprocess.Popen([str(build(self.size))], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                       text=True, bufsize=1)
+        self._window: list[str] = []
         self._collect()
+        c = self.camera
+        self._cmd(f"camera {self.size.width} {self.size.height} {c.hblank} {c.vblank} {c.rate!r} {int(c.readout)}")
 
     def _collect(self) -> list[str]:
         out = []
@@ -98,6 +137,8 @@ class Twin:
                 return out
             if m := re.fullmatch(r"C ([0-9A-F]{3}) ([0-8]) ([0-9A-F]*)", line):
                 self.can.append((int(m.group(1), 16), bytes.fromhex(m.group(3))))
+            elif line.startswith("W "):
+                self._window = line.split()[1:]
             elif line.startswith("U "):
                 self.console.append(line[2:])
                 out.append(line[2:])
@@ -108,10 +149,24 @@ class Twin:
         self._proc.stdin.flush()
         return self._collect()
 
-    def frame(self, image: np.ndarray, hblank: int = 8, vblank: int = 200) -> None:
+    def expose(self) -> Exposure:
+        """Start a frame: the camera latches the window the application set last."""
+        self._cmd("expose")
+        return Exposure(*(int(v) for v in self._window))
+
+    def frame(self, image: np.ndarray) -> None:
+        """Stream the latched window's pixels (see expose) and the camera's blanking."""
         path = Path(self._dir.name) / "frame.pgm"
         write_pgm(path, np.ascontiguousarray(image, dtype=np.uint8))
-        self._cmd(f"frame {path} {hblank} {vblank}")
+        errors = [ln for ln in self._cmd(f"frame {path}") if ln.startswith("twin: ")]
+        if errors:
+            raise SimulationError(errors[0])
+
+    def capture(self, image: np.ndarray) -> Exposure:
+        """A whole-sensor image: the latched window's part of it streamed."""
+        e = self.expose()
+        self.frame(image[e.y0:e.y1 + 1, e.x0:e.x1 + 1])
+        return e
 
     def uart(self, line: str) -> list[str]:
         """A console line; its reply (up to OK or ERR)."""

@@ -1,81 +1,377 @@
 # SPDX-License-Identifier: MIT
-"""`make demo`: the whole system without a board. Microrobots with two LEDs each move on a plate; a
-752 x 480 camera streams each frame into the Verilator model of the synthesized IP (AXI4-Lite
-wrapper included); the firmware's application, the same C sources as on the Cortex-A9, serves the
-IP's interrupts over the bus, tracks the robots in fast-tracking windows and sends their poses as
-CAN frames, decoded here with the DBC and compared with the scene's ground truth."""
+"""`make demo`: the whole system without a board.
+
+Microrobots with two LEDs each move on a glass plate (robots.py); a camera model with lens
+distortion, exposure, shot and read noise renders the readout window the firmware set; the frame
+streams into the Verilator model of the synthesized IP (AXI4-Lite wrapper, result FIFOs, interrupt
+lines); the firmware's application, the same C sources as on the Cortex-A9, serves the interrupts
+over the bus, corrects distortion, tracks the robots in fast-tracking windows and sends CAN frames.
+They go onto a python-can bus (virtual in-process, or udp_multicast across processes), where this
+host node decodes them with the DBC (and, with --closed-loop, a controller drives the robots with
+eq. 5.10); commands from the bus reach the firmware. The summary compares what the bus carried
+with the scene's ground truth."""
 from __future__ import annotations
 
 import itertools
 import math
 import statistics
 import time
+from dataclasses import dataclass, field
+from pathlib import Path
 
-import cantools
-import click
-from tqdm import tqdm
+import numpy as np
 
-from .robots import default_robots, render
-from .rtl.ghdl import ROOT
-from .twin import Twin, TwinSize
+from .closed_loop import DrivenRobot, PIController
+from .link import ID_COMMAND, ID_FRAME, POSE_BASE, decode_pose, load_dbc, open_bus
+from .robots import Camera, Circle, Lens, Line, RandomWalk, Robot, Scene, Square
+from .twin import CameraTiming, Twin, TwinSize
 
-PITCH_UM = 6.0    # the application's default pixel pitch (the thesis' 752 x 480 camera)
-CLOCK_HZ = 100e6  # FCLK0
+CLOCK_HZ = 100e6  # FCLK0: the IP's clock, the twin's time base
+SENSORS = {"752x480": (752, 480, 6.0), "2592x1944": (2592, 1944, 2.2)}  # the thesis' two cameras, pitch um
+SCENES = ("mixed", "circles", "square", "lines", "random", "crossing")
 
 
-def run_twin_demo(frames: int = 60, robots: int = 3, seed: int = 0, width: int = 752, height: int = 480) -> int:
-    dbc = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
-    scene = default_robots(width, height, robots)
+@dataclass
+class DemoConfig:
+    frames: int = 1500
+    robots: int = 3
+    scene: str = "mixed"
+    seed: int = 0
+    sensor: str = "752x480"
+    k: float = 1e-7                 # barrel distortion, 1/px^2 (eq. 5.6); the firmware is told the same
+    exposure_us: float = 20.0
+    read_noise: float = 2.0
+    gain_e: float = 4.0             # electrons per DN (shot noise); 0: none
+    camera: CameraTiming = field(default_factory=CameraTiming)
+    can: str = "virtual"
+    channel: str | None = None
+    closed_loop: bool = False
+    speed: float = 1.0              # scales every robot's speed
+    commands: list[tuple[int, str]] = field(default_factory=list)  # (frame, console line) for tests
+
+
+def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
+    w, h, _ = SENSORS[cfg.sensor]
+    n, v = cfg.robots, cfg.speed
+    rng = np.random.default_rng(cfg.seed)
+    robots, ctrl = [], []
+    sx, sy = w / 900, h / 500  # positions scale with the sensor
+
+    def place(i: int) -> tuple[float, float]:
+        return w * (i % 4 + 1) / 5 + rng.uniform(-20, 20) * sx, h * (0.3 if i % 8 < 4 else 0.7) + rng.uniform(-20, 20) * sy
+
+    for i in range(n):
+        x, y = place(i)
+        kind = cfg.scene if cfg.scene != "mixed" else ("square", "crossing", "crossing", "circles", "random", "lines")[i % 6]
+        if cfg.closed_loop:
+            kind = "square"
+        if kind == "square":
+            path = Square(x - 5, y - 5, edge=10 * sx, edge_s=0.012 / v, stop_s=0.003 / v)
+            if cfg.closed_loop:
+                robot = DrivenRobot(path.x0, path.y0, 0.0)
+                ctrl.append(PIController(path))
+                robots.append(Robot(robot))
+                continue
+        elif kind == "circles":
+            path = Circle(x, y, 40 * sx, 25.0 * v * (1 + 0.2 * i) * (-1) ** i, phase=i)
+        elif kind == "lines":
+            path = Line(x - 60 * sx, y - 30 * sy, x + 60 * sx, y + 30 * sy, 0.06 / v, phase=0.3 * i)
+        elif kind == "random":
+            path = RandomWalk(x, y, 50 * sx, 1500 * v, seed=cfg.seed * 101 + i)
+        else:  # crossing: pairs on parallel lines 34 px apart, passing each other in the middle
+            j = i - 1 if cfg.scene == "mixed" else i
+            pair, side = j // 2, (-1) ** j
+            cx, cy = w / 2, h * (0.5 + 0.25 * ((pair % 3) - 1))
+            path = Line(cx - 120 * sx, cy + 17 * side, cx + 120 * sx, cy + 17 * side, 0.08 / v, phase=0.0 if side > 0 else 0.5)
+        robots.append(Robot(path))
+    cam = Camera(w, h, exposure_us=cfg.exposure_us, led_flux=230.0 / cfg.exposure_us, read_noise=cfg.read_noise,
+                 gain_e=cfg.gain_e)
+    return Scene(robots, cam, Lens(cfg.k, w / 2, h / 2)), ctrl
+
+
+@dataclass
+class FrameMeta:
+    window: tuple[int, int, int, int]
+    clock: int          # readout start
+    t: float            # the instant it shows (mid-exposure), seconds
+
+
+@dataclass
+class Received:
+    pose: object        # link.Pose
+    frame: int
+    clock: int          # when the host node received it (simulated)
+
+
+@dataclass
+class DemoResult:
+    cfg: DemoConfig
+    scene: Scene
+    frames: list[FrameMeta]
+    status: list[dict]
+    poses: list[Received]
+    truth: dict[int, int]           # CAN robot index -> scene robot
+    clocks: int
+    wall_s: float
+    build_s: float
+    console: list[str]
+    bus_errors: int
+    closed_loop: list[tuple[float, int, float]] = field(default_factory=list)  # (t, robot, trajectory error px)
+
+
+class HostNode:
+    """What a user's tool on the bus sees: DBC-decoded frames; poses tied to their frame's status."""
+
+    def __init__(self) -> None:
+        self.db = load_dbc()
+        self.status: list[dict] = []
+        self.poses: list[Received] = []
+        self.frame = -1
+        self.other = 0
+
+    def handle(self, ident: int, data: bytes, clock: int) -> Received | None:
+        if ident == ID_FRAME:
+            s = self.db.decode_message(ID_FRAME, data)
+            # frame numbers are modulo 65536 on CAN: unwrap against the last one
+            self.frame = s["frame"] if self.frame < 0 else self.frame + ((s["frame"] - self.frame) % 65536)
+            self.status.append({**s, "frame": self.frame, "clock": clock})
+            return None
+        pose = decode_pose(self.db, ident, data, clock / CLOCK_HZ)
+        if pose is None:
+            self.other += 1
+            return None
+        r = Received(pose, self.frame, clock)
+        self.poses.append(r)
+        return r
+
+
+def _configure(twin: Twin, cfg: DemoConfig, scene: Scene, pitch: float) -> None:
+    spacing = [r.spacing for r in scene.robots]
+    lines = [f"set robots {cfg.robots}", f"set pixel_pitch {pitch}",
+             f"set distortion_c {scene.lens.cx} {scene.lens.cy}", f"set distortion_k {cfg.k!r}",
+             f"set led_spacing {min(spacing) * 0.7:.1f} {max(spacing) * 1.3:.1f}"]
+    for line in lines:
+        reply = twin.uart(line)
+        if not reply or reply[-1] != "OK":
+            raise RuntimeError(f"the firmware refused {line!r}: {reply}")
+
+
+def run(cfg: DemoConfig, progress=None) -> DemoResult:
+    """Run the twin: scene -> camera -> netlist -> firmware -> CAN bus -> host node."""
+    import can
+
+    w, h, pitch = SENSORS[cfg.sensor]
+    scene, ctrl = make_scene(cfg)
+    t0 = time.perf_counter()
+    tracker_bus = open_bus(cfg.can, cfg.channel)   # the tracker's CAN controller
+    host_bus = open_bus(cfg.can, cfg.channel)      # a host node: this summary, the closed-loop controller
+    host = HostNode()
+    frames: list[FrameMeta] = []
+    loop_err: list[tuple[float, int, float]] = []
+    commands = sorted(cfg.commands)
+    sent = 0
+    try:
+        with Twin(TwinSize(w, h), cfg.camera) as twin:
+            build_s = time.perf_counter() - t0
+            _configure(twin, cfg, scene, pitch)
+            twin.can.clear()
+            for k in range(cfg.frames):
+                while commands and commands[0][0] == k:
+                    twin.uart(commands.pop(0)[1])
+                e = twin.expose()
+                t = scene.exposure_time(e.clock / CLOCK_HZ)
+                frames.append(FrameMeta(e.window, e.clock, t))
+                twin.frame(scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6))
+                out = twin.can[sent:]
+                sent = len(twin.can)
+                for ident, data in out:
+                    tracker_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
+                # the host node: every frame the tracker sent (udp_multicast delivers a little later)
+                got, deadline = 0, time.monotonic() + 5.0
+                while got < len(out) and time.monotonic() < deadline:
+                    m = host_bus.recv(timeout=0.0 if cfg.can == "virtual" else 0.05)
+                    if m is None:
+                        continue
+                    if m.is_extended_id or m.arbitration_id == ID_COMMAND:
+                        continue  # another host's command: for the tracker, not for this node
+                    got += 1
+                    r = host.handle(m.arbitration_id, bytes(m.data), twin.clocks)
+                    if r is not None and ctrl and not r.pose.lost and r.pose.robot < len(ctrl):
+                        _control(ctrl, scene, r, frames, pitch, twin.clocks / CLOCK_HZ, loop_err)
+                # frames from other nodes (commands from another process) to the tracker
+                while (m := tracker_bus.recv(timeout=0.0)) is not None:
+                    if not m.is_extended_id and not m.is_error_frame and m.dlc <= 8:
+                        twin.can_send(m.arbitration_id, bytes(m.data))
+                        if twin.can[sent:]:  # a reply: onto the bus at once
+                            for ident, data in twin.can[sent:]:
+                                tracker_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
+                            sent = len(twin.can)
+                if progress:
+                    progress(1)
+            clocks, console, bus_errors = twin.clocks, list(twin.console), twin.bus_errors
+    finally:
+        tracker_bus.shutdown()
+        host_bus.shutdown()
+    wall = time.perf_counter() - t0 - build_s
+    truth = _identities(host.poses, frames, scene)
+    return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, console, bus_errors,
+                      loop_err)
+
+
+def _control(ctrl, scene, r: Received, frames, pitch, now, loop_err) -> None:
+    """The closed-loop controller's step for one pose (robot index = controller, the square scene
+    puts robot i's square where the tracker's initialisation numbers it: nearest)."""
+    p = r.pose
+    m = (p.x_um / pitch, p.y_um / pitch, math.radians(p.angle))
+    i = min(range(len(scene.robots)), key=lambda j: math.dist(scene.robots[j].pose(now)[:2], m[:2]))
+    s, dt = ctrl[i].update(m, frames[r.frame].t, now)
+    scene.robots[i].path.command(now, s, dt)
+    x, y, _ = scene.robots[i].pose(now)
+    tx, ty, _ = ctrl[i].path.pose(now)
+    loop_err.append((now, i, math.hypot(x - tx, y - ty)))
+
+
+def _identities(poses: list[Received], frames: list[FrameMeta], scene: Scene) -> dict[int, int]:
+    """Which scene robot each CAN robot index is: the nearest at its first pose."""
+    ids: dict[int, int] = {}
+    for r in poses:
+        if r.pose.robot in ids or r.frame < 0:
+            continue
+        t = frames[r.frame].t
+        pitch = SENSORS_PITCH.get(scene.camera.width, 6.0)
+        x, y = r.pose.x_um / pitch, r.pose.y_um / pitch
+        ids[r.pose.robot] = min(range(len(scene.robots)), key=lambda j: math.dist(scene.robots[j].pose(t)[:2], (x, y)))
+    return ids
+
+
+SENSORS_PITCH = {w: p for w, _, p in SENSORS.values()}
+
+
+def evaluate(res: DemoResult) -> dict:
+    """Errors, rates and losses from what the host node received, against the ground truth."""
+    scene, pitch = res.scene, SENSORS_PITCH[res.scene.camera.width]
+    err, ang, dist_px, swaps = [], [], [], 0
+    per_robot: dict[int, list[Received]] = {}
+    for r in res.poses:
+        per_robot.setdefault(r.pose.robot, []).append(r)
+        if r.pose.lost or r.frame < 0:
+            continue
+        t = res.frames[r.frame].t
+        x, y = r.pose.x_um / pitch, r.pose.y_um / pitch
+        d = [math.dist(rb.pose(t)[:2], (x, y)) for rb in scene.robots]
+        j = res.truth[r.pose.robot]
+        swaps += min(range(len(d)), key=d.__getitem__) != j
+        err.append(d[j])
+        tx, ty, tphi = scene.robots[j].pose(t)
+        dx, dy = scene.lens.distort(tx, ty)
+        dist_px.append(math.hypot(dx - tx, dy - ty))
+        ang.append(abs((r.pose.angle - math.degrees(tphi) + 90) % 180 - 90))  # two equal LEDs: modulo 180
+    lost = sum(sum((b.pose.counter - a.pose.counter) % 32 - 1 for a, b in itertools.pairwise(v))
+               for v in per_robot.values())
+    intervals = {k: [(b.clock - a.clock) / CLOCK_HZ for a, b in itertools.pairwise(v)
+                     if not (a.pose.initialising or b.pose.initialising)]
+                 for k, v in per_robot.items()}
+    fast = [b.clock - a.clock for a, b in itertools.pairwise(res.frames)
+            if a.window != (0, 0, scene.camera.width - 1, scene.camera.height - 1)]
+    full = [b.clock - a.clock for a, b in itertools.pairwise(res.frames)
+            if a.window == (0, 0, scene.camera.width - 1, scene.camera.height - 1)]
+    lat = [s["latency"] for s in res.status]
+    flagged = sum(1 for s in res.status if s["flags"])
+    return {"err": err, "angle": ang, "distortion": dist_px, "swaps": swaps, "lost": lost,
+            "lost_flagged": sum(r.pose.lost for r in res.poses), "intervals": intervals, "per_robot": per_robot,
+            "fast_clocks": fast, "full_clocks": full, "latency": lat, "flagged": flagged, "pitch": pitch}
+
+
+def summary(res: DemoResult, ev: dict, isr: dict | None) -> list[tuple[str, str]]:
+    cfg, pitch = res.cfg, ev["pitch"]
+
+    def px(v: float) -> str:
+        return f"{v:.3f} px ({v * pitch:.2f} um)"
+
+    rows = [("frames", f"{len(res.status)} of {cfg.frames} on CAN ({cfg.sensor} sensor, {cfg.scene} scene, "
+                       f"{cfg.can} bus), {ev['flagged']} flagged")]
+    if ev["err"]:
+        rows += [("pose error", f"mean {px(statistics.fmean(ev['err']))}, max {px(max(ev['err']))} "
+                                f"(after distortion correction, k = {cfg.k:g})"),
+                 ("without correction", f"the lens moves the robots by mean {px(statistics.fmean(ev['distortion']))}, "
+                                        f"max {px(max(ev['distortion']))} (eq. 5.6 at the true poses)"),
+                 ("angle error", f"mean {statistics.fmean(ev['angle']):.2f} deg, max {max(ev['angle']):.2f} deg")]
+    ids_ok = len(set(res.truth.values())) == len(res.truth) and ev["swaps"] == 0
+    rows.append(("robots", f"{len(ev['per_robot'])} of {cfg.robots} tracked; identities stable: {ids_ok} "
+                           f"({ev['swaps']} poses nearer another robot)"))
+    rows.append(("lost updates", f"{ev['lost']} (counter gaps), {ev['lost_flagged']} flagged lost"))
+    if ev["fast_clocks"]:
+        f_roi = CLOCK_HZ / statistics.fmean(ev["fast_clocks"])
+        rows.append(("frame time", f"full frame {statistics.fmean(ev['full_clocks'] or [0]):.0f} clocks, readout window "
+                                   f"{statistics.fmean(ev['fast_clocks']):.0f} clocks: f_ROI {f_roi:.0f} Hz; "
+                                   f"eq. 5.4 f_ROI / c_r = {f_roi / max(1, len(ev['per_robot'])):.0f} Hz a robot"))
+    for k, iv in sorted(ev["intervals"].items()):
+        if len(iv) > 1:
+            rows.append((f"robot {k} updates", f"{len(ev['per_robot'][k])}: {1 / statistics.fmean(iv):.0f} Hz, interval "
+                                               f"{statistics.fmean(iv) * 1e6:.1f} us, jitter (std) "
+                                               f"{statistics.pstdev(iv) * 1e6:.2f} us, min..max "
+                                               f"{min(iv) * 1e6:.1f}..{max(iv) * 1e6:.1f} us"))
+    lat = ev["latency"]
+    if lat:
+        rows.append(("frame-done latency", f"{min(lat)}..{max(lat)} clocks after the last pixel "
+                                           f"({min(lat) / 100:.2f}..{max(lat) / 100:.2f} us at 100 MHz)"))
+    if isr:
+        rows.append(("ISR (QEMU)", f"{isr['base']:.0f} + {isr['per_region']:.0f} x regions + {isr['per_pose']:.0f} x "
+                                   f"poses ARM instructions a frame (make bench, {isr.get('machine', '?')})"))
+    else:
+        rows.append(("ISR (QEMU)", "not measured on this machine yet: make bench"))
+    if res.closed_loop:
+        e = [x for _, _, x in res.closed_loop]
+        settled = [x for t, _, x in res.closed_loop if t > 0.01]
+        rows.append(("closed loop", f"eq. 5.10 (K_P 1, K_I 0.05): trajectory error mean {px(statistics.fmean(e))}, "
+                                    f"max {px(max(e))}; after 10 ms max {px(max(settled or [0]))}"))
+    rows.append(("simulation", f"{res.clocks} clocks ({res.clocks / CLOCK_HZ * 1e3:.2f} ms simulated) in "
+                               f"{res.wall_s:.1f} s ({res.clocks / max(res.wall_s, 1e-9) / 1e6:.2f} M clocks/s); "
+                               f"bus errors {res.bus_errors}"))
+    return rows
+
+
+def ok(res: DemoResult, ev: dict) -> bool:
+    return (len(res.status) == res.cfg.frames and len(ev["per_robot"]) == res.cfg.robots and ev["lost"] == 0
+            and bool(ev["err"]) and max(ev["err"]) < 0.5 and ev["swaps"] == 0 and res.bus_errors == 0)
+
+
+def load_isr() -> dict | None:
+    import json
+
+    from .rtl.ghdl import build_dir
+
+    p = Path(build_dir()) / "bench" / "isr.json"
+    try:
+        return json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def run_twin_demo(cfg: DemoConfig, out_dir: Path, html: bool = False, plots: bool = True) -> int:
+    """The CLI's demo: run, print the summary table, write the pictures (and the HTML page)."""
+    import click
+    from tqdm import tqdm
+
+    from .demo_report import html_report, pictures
+
     click.echo("building the Verilator model of the synthesized IP with the firmware application "
                "(cached after the first run) ...")
-    t0 = time.perf_counter()
-    with Twin(TwinSize(width, height)) as twin:
-        build_s = time.perf_counter() - t0
-        for k in tqdm(range(frames), desc="frames", unit="frame", leave=False):
-            twin.frame(render(scene, k, width, height, seed=seed + k))
-        clocks, can = twin.clocks, list(twin.can)
-    sim_s = time.perf_counter() - t0 - build_s
-    status = [dbc.decode_message(i, d) for i, d in can if i == 0x120]
-    poses = [(i - 0x100, dbc.decode_message(i, d)) for i, d in can if 0x100 <= i < 0x110]
-    # which frame each pose belongs to: poses follow their frame's status message
-    frame_of, k = [], -1
-    for i, _ in can:
-        if i == 0x120:
-            k += 1
-        elif 0x100 <= i < 0x110:
-            frame_of.append(k)
-    ids: dict[int, int] = {}
-    err_px, err_deg, per_robot = [], [], {}
-    for (robot, p), f in zip(poses, frame_of):
-        x, y = p["x"] / PITCH_UM, p["y"] / PITCH_UM
-        dist = [math.hypot(x - r.pose(f)[0], y - r.pose(f)[1]) for r in scene]
-        truth = ids.setdefault(robot, min(range(len(scene)), key=dist.__getitem__))
-        err_px.append(dist[truth])
-        true_deg = math.degrees(scene[truth].pose(f)[2])
-        err_deg.append(abs((p["angle"] - true_deg + 90) % 180 - 90))  # two equal LEDs: modulo 180 degrees
-        per_robot.setdefault(robot, []).append((f, p["counter"]))
-    lost = sum(sum((b[1] - a[1]) % 32 - 1 for a, b in itertools.pairwise(v)) for v in per_robot.values())
-    lost_flags = sum(p["lost"] for _, p in poses)
-    clocks_per_frame = clocks / max(1, frames)
-    f_roi = CLOCK_HZ / clocks_per_frame
-    lat = [s["latency"] for s in status]
-    rows = [
-        ("frames", f"{len(status)} of {frames} ({width}x{height}, 3 pixels a clock)"),
-        ("robots tracked", f"{len(per_robot)} of {robots}, identities stable: {len(set(ids.values())) == len(ids)}"),
-        ("pose error", (f"mean {statistics.fmean(err_px):.3f} px ({statistics.fmean(err_px) * PITCH_UM:.2f} um), "
-                       f"max {max(err_px):.3f} px ({max(err_px) * PITCH_UM:.2f} um)")),
-        ("angle error", f"mean {statistics.fmean(err_deg):.2f} deg, max {max(err_deg):.2f} deg"),
-        ("updates per robot", ", ".join(f"{r}: {len(v)}" for r, v in sorted(per_robot.items()))),
-        ("lost updates", f"{lost} (counter gaps), {lost_flags} flagged lost"),
-        ("clocks per frame", (f"{clocks_per_frame:.0f} (f_ROI {f_roi:.0f} Hz at 100 MHz; per robot "
-                             f"f_ROI / c_r = {f_roi / max(1, len(per_robot)):.0f} Hz, eq. 5.4)")),
-        ("frame-done latency", f"{min(lat)}..{max(lat)} clocks ({min(lat) / 100:.2f}..{max(lat) / 100:.2f} us)"),
-        ("simulation", f"{clocks} clocks in {sim_s:.1f} s ({clocks / sim_s / 1e6:.2f} M clocks/s)"),
-    ]
-    click.echo("camera -> netlist (bt_axi_blob) -> firmware application -> CAN -> DBC, against ground truth")
+    with tqdm(total=cfg.frames, desc="frames", unit="frame", leave=False) as bar:
+        res = run(cfg, progress=bar.update)
+    ev = evaluate(res)
+    rows = summary(res, ev, load_isr())
+    click.echo("robots -> camera (readout window) -> netlist of bt_axi_blob over AXI4-Lite -> firmware application "
+               f"-> CAN ({cfg.can}) -> DBC, against the ground truth")
     for name, value in rows:
         click.echo(f"  {name:<20} {value}")
-    ok = len(status) == frames and len(per_robot) == robots and max(err_px) < 0.5 and lost == 0
-    if not ok:
-        click.echo("demo: the tracker did not follow every robot exactly", err=True)
-    return 0 if ok else 1
+    if plots and ev["err"]:
+        files = pictures(res, ev, out_dir)
+        if html:
+            files.append(html_report(rows, files, out_dir, "blobtrack digital twin"))
+        for f in files:
+            click.echo(f"  wrote {f}")
+    good = ok(res, ev)
+    if not good:
+        click.echo("demo: the tracker did not follow every robot exactly (see the table)", err=True)
+    return 0 if good else 1

@@ -4,8 +4,16 @@
 // (AXI4-Lite wrapper, result FIFOs, interrupt lines, core): every register access of the
 // application is an AXI4-Lite transaction on the netlist, clocked together with the camera stream,
 // and the application's interrupt handler runs whenever irq_region is high between clocks.
+// The camera model: a sensor of SENSOR_W x SENSOR_H pixels with a readout window that the
+// application sets through the platform's camera_window (latched when a frame's readout starts, as
+// a sensor takes its window registers), a pixel rate (pixels a clock, at most the core's 3, sent
+// as evenly spaced beats), HBLANK clocks after each line and VBLANK clocks after each frame. A
+// frame lasts VBLANK + rows * (beats + HBLANK) clocks: a smaller window is a faster frame.
 // Driven over stdin/stdout by blobtrack.twin, one command a line:
-//   frame PATH HBLANK VBLANK   stream a PGM frame (3 pixels a clock) and run until it is done
+//   camera SENSOR_W SENSOR_H HBLANK VBLANK RATE READOUT   the camera (READOUT 0: no readout
+//                              window, the application uses the IP's ROI filter)
+//   expose                     latch the window for the next frame: "W x0 y0 x1 y1 clock"
+//   frame PATH                 stream a PGM of the latched window's size, then its blanking
 //   run N                      N clocks (interrupts served)
 //   uart TEXT                  a console line into the application's UART
 //   can ID HEXDATA             a CAN frame into the application
@@ -48,9 +56,20 @@ struct Twin {
     bt_app app;
     bool in_irq = false, ready = false;
     int bus_errors = 0;
+    // the camera
+    uint32_t sensor_w = 0, sensor_h = 0, hblank = 8, vblank = 200;
+    double rate = 3.0;  // pixels a clock
+    uint32_t want[4] = {0, 0, 0, 0}, latched[4] = {0, 0, 0, 0};
 };
 
 Twin *T;
+
+// AXI4-Lite handshakes seen in the clock that is about to end (sampled after the inputs settled)
+struct Handshake {
+    bool aw, ar, b, r;
+    uint32_t rdata;
+    int resp;
+} hs;
 
 void tick() {
     Vbt_twin *m = T->m.get();
@@ -62,29 +81,34 @@ void tick() {
         m->cam_fv = m->cam_lv = m->cam_dv = 0, m->cam_keep = 7;
     }
     m->s_axi_aclk = 0;
-    m->eval();
+    m->eval();  // the inputs of this clock settle: a handshake is valid && ready now, taken at the edge
+    hs.aw = m->s_axi_awvalid && m->s_axi_awready;
+    hs.ar = m->s_axi_arvalid && m->s_axi_arready;
+    hs.b = m->s_axi_bvalid && m->s_axi_bready;
+    hs.r = m->s_axi_rvalid && m->s_axi_rready;
+    if (hs.r) hs.rdata = m->s_axi_rdata, hs.resp = m->s_axi_rresp;
+    if (hs.b) hs.resp = m->s_axi_bresp;
     m->s_axi_aclk = 1;
     m->eval();
     T->clocks++;
 }
 
+// one transaction at a time, as the Cortex-A9's GP port issues the application's accesses
 uint32_t axi_read(uint32_t addr) {
     Vbt_twin *m = T->m.get();
     m->s_axi_araddr = addr, m->s_axi_arvalid = 1, m->s_axi_rready = 1;
+    bool addr_done = false;
     for (int i = 0; i < 1000; i++) {
-        const bool accepted = m->s_axi_arready;
         tick();
-        if (accepted) m->s_axi_arvalid = 0;
-        if (m->s_axi_rvalid) {
-            const uint32_t v = m->s_axi_rdata;
-            if (m->s_axi_rresp) T->bus_errors++;
-            tick();
+        if (hs.ar) m->s_axi_arvalid = 0, addr_done = true;
+        if (addr_done && hs.r) {
             m->s_axi_rready = 0;
-            return v;
+            if (hs.resp) T->bus_errors++;
+            return hs.rdata;
         }
     }
-    T->bus_errors++;
-    m->s_axi_arvalid = 0;
+    T->bus_errors++;  // no answer in 1000 clocks (the firmware's drivers time out too)
+    m->s_axi_arvalid = 0, m->s_axi_rready = 0;
     return 0;
 }
 
@@ -92,19 +116,18 @@ void axi_write(uint32_t addr, uint32_t v) {
     Vbt_twin *m = T->m.get();
     m->s_axi_awaddr = addr, m->s_axi_wdata = v, m->s_axi_wstrb = 0xF;
     m->s_axi_awvalid = 1, m->s_axi_wvalid = 1, m->s_axi_bready = 1;
+    bool addr_done = false;
     for (int i = 0; i < 1000; i++) {
-        const bool accepted = m->s_axi_awready;
         tick();
-        if (accepted) m->s_axi_awvalid = 0, m->s_axi_wvalid = 0;
-        if (m->s_axi_bvalid) {
-            if (m->s_axi_bresp) T->bus_errors++;
-            tick();
+        if (hs.aw) m->s_axi_awvalid = 0, m->s_axi_wvalid = 0, addr_done = true;  // bt_axi_blob takes both at once
+        if (addr_done && hs.b) {
             m->s_axi_bready = 0;
+            if (hs.resp) T->bus_errors++;
             return;
         }
     }
     T->bus_errors++;
-    m->s_axi_awvalid = m->s_axi_wvalid = 0;
+    m->s_axi_awvalid = m->s_axi_wvalid = 0, m->s_axi_bready = 0;
 }
 
 uint32_t p_ip_read(void *, uint32_t off) { return axi_read(off); }
@@ -138,9 +161,14 @@ size_t p_uart_write(void *, const char *text, size_t len) {
     return len;
 }
 uint64_t p_time_ns(void *) { return T->clocks * 10u; }  // the 100 MHz FCLK0
+int p_camera_window(void *, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
+    if (x0 > x1 || y0 > y1 || x1 >= T->sensor_w || y1 >= T->sensor_h) return -1;
+    T->want[0] = x0, T->want[1] = y0, T->want[2] = x1, T->want[3] = y1;
+    return 0;
+}
 
-const bt_platform kPlatform = {nullptr, p_ip_read, p_ip_write, p_can_send, p_can_recv, nullptr, nullptr,
-                               p_uart_read, p_uart_write, p_time_ns};
+bt_platform kPlatform = {nullptr, p_ip_read, p_ip_write, p_can_send, p_can_recv, nullptr, nullptr,
+                         p_uart_read, p_uart_write, p_time_ns, nullptr, p_camera_window};
 
 // the interrupt: served between clocks while the line is high (the handler's bus accesses clock the model)
 void serve() {
@@ -158,9 +186,9 @@ void run(uint64_t n) {
     }
 }
 
-bool queue_frame(const char *path, int hblank, int vblank) {
+bool queue_frame(const char *path, std::string &err) {
     FILE *f = std::fopen(path, "rb");
-    if (!f) return false;
+    if (!f) return err = "cannot read " + std::string(path), false;
     int w = 0, h = 0, maxval = 0;
     const bool ok = std::fscanf(f, "P5 %d %d %d", &w, &h, &maxval) == 3 && w > 0 && h > 0 && maxval <= 255;
     std::vector<uint8_t> px;
@@ -170,18 +198,27 @@ bool queue_frame(const char *path, int hblank, int vblank) {
         if (std::fread(px.data(), 1, px.size(), f) != px.size()) px.clear();
     }
     std::fclose(f);
-    if (px.empty()) return false;
-    T->cam.push_back({1, 0, 0, 0, 7});
+    if (px.empty()) return err = "not an 8-bit PGM: " + std::string(path), false;
+    const uint32_t *l = T->latched;
+    if ((uint32_t)w != l[2] - l[0] + 1 || (uint32_t)h != l[3] - l[1] + 1)
+        return err = "frame of " + std::to_string(w) + "x" + std::to_string(h) + " for a window of " +
+                     std::to_string(l[2] - l[0] + 1) + "x" + std::to_string(l[3] - l[1] + 1),
+               false;
+    const Beat idle_line{1, 0, 0, 0, 7}, idle_frame{0, 0, 0, 0, 7};
+    T->cam.push_back(idle_line);
+    double credit = 0;  // pixels the camera has delivered but not yet sent (the pixel rate)
     for (int y = 0; y < h; y++) {
         for (int b = 0; b < (w + 2) / 3; b++) {
+            while ((credit += T->rate) < 3.0) T->cam.push_back({1, 1, 0, 0, 7});
+            credit -= 3.0;
             uint32_t data = 0, keep = 0;
             for (int i = 0; i < 3; i++)
                 if (3 * b + i < w) data |= (uint32_t)px[(size_t)y * w + 3 * b + i] << (8 * i), keep |= 1u << i;
             T->cam.push_back({1, 1, 1, data, keep});
         }
-        for (int i = 0; i < hblank; i++) T->cam.push_back({1, 0, 0, 0, 7});
+        for (uint32_t i = 0; i < T->hblank; i++) T->cam.push_back(idle_line);
     }
-    for (int i = 0; i < vblank; i++) T->cam.push_back({0, 0, 0, 0, 7});
+    for (uint32_t i = 0; i < T->vblank; i++) T->cam.push_back(idle_frame);
     return true;
 }
 
@@ -197,6 +234,8 @@ int main() {
     for (int i = 0; i < 10; i++) tick();
     const bt_app_status st = bt_app_init(&T->app, &kPlatform, 0, 0);
     T->ready = st == BT_APP_OK;
+    T->sensor_w = T->app.ip_width, T->sensor_h = T->app.ip_height;
+    T->want[2] = T->latched[2] = T->sensor_w - 1, T->want[3] = T->latched[3] = T->sensor_h - 1;
     if (!T->ready) std::printf("U twin: the application did not find the IP (%d)\n", (int)st);
     std::printf("D %" PRIu64 "\n", T->clocks);
     std::fflush(stdout);
@@ -204,17 +243,29 @@ int main() {
     while (std::fgets(line, sizeof line, stdin)) {
         line[strcspn(line, "\n")] = 0;
         char path[3000];
-        int hb = 0, vb = 0;
         unsigned long long n = 0;
-        unsigned id = 0;
+        unsigned id = 0, sw = 0, sh = 0, hb = 0, vb = 0, readout = 1;
+        double rate = 0;
         char hex[40] = {0};
-        if (std::sscanf(line, "frame %2999s %d %d", path, &hb, &vb) == 3) {
-            if (!queue_frame(path, hb, vb)) std::printf("U twin: cannot read %s\n", path);
+        if (std::sscanf(line, "camera %u %u %u %u %lf %u", &sw, &sh, &hb, &vb, &rate, &readout) == 6) {
+            if (sw < 1 || sh < 1 || sw > T->app.ip_width || sh > T->app.ip_height || rate <= 0 || rate > 3) {
+                std::printf("U twin: camera %ux%u at %g pixels a clock does not fit the IP\n", sw, sh, rate);
+            } else {
+                T->sensor_w = sw, T->sensor_h = sh, T->hblank = hb, T->vblank = vb, T->rate = rate;
+                T->want[0] = T->want[1] = 0, T->want[2] = sw - 1, T->want[3] = sh - 1;
+                kPlatform.camera_window = readout ? p_camera_window : nullptr;
+            }
+        } else if (!std::strcmp(line, "expose")) {
+            std::memcpy(T->latched, T->want, sizeof T->latched);
+            std::printf("W %u %u %u %u %" PRIu64 "\n", T->latched[0], T->latched[1], T->latched[2], T->latched[3],
+                        T->clocks);
+        } else if (std::sscanf(line, "frame %2999s", path) == 1) {
+            std::string err;
+            if (!queue_frame(path, err)) std::printf("U twin: %s\n", err.c_str());
             while (!T->cam.empty()) {
                 tick();
                 serve();
             }
-            run(2000);  // the frame's last regions and its record
         } else if (std::sscanf(line, "run %llu", &n) == 1) {
             run(n);
         } else if (!std::strncmp(line, "uart ", 5)) {

@@ -595,3 +595,40 @@ async def w1c_in_the_clock_of_an_event_loses_nothing(dut):
                 assert (st & want) == (want if stays else 0), (sc, off, hex(st), hex(want))
             else:
                 assert bool(irq & 0b10) == stays and line == int(stays), (sc, off, irq, line)
+
+
+@cocotb.test()
+async def an_interrupt_handler_popping_while_the_frame_streams_loses_nothing(dut):
+    """A reader that pops whenever irq_region is high, while the camera still streams: two spots
+    side by side finish a few clocks apart mid-frame, at every offset of the pop against the
+    second region's arrival (the twin's small readout windows found a region lost this way)."""
+    tb = Tb(dut)
+    await tb.reset()
+    cfg = Config(threshold=100)
+    await tb.wr("threshold", 100)
+    await tb.wr("control", 1 | 2)  # enable, irq_region
+    got: list = []
+    done = False
+
+    async def isr(delay: int):
+        while not done:
+            await RisingEdge(dut.s_axi_aclk)
+            if int(dut.irq_region.value):
+                await ClockCycles(dut.s_axi_aclk, delay)
+                got.extend(await tb.pop_stream())
+
+    for delay in range(12):
+        got.clear()
+        done = False
+        task = cocotb.start_soon(isr(delay))
+        img = spots(MAX_W, MAX_H, [(10, 14), (10 + 14 + delay % 4, 14)])
+        await tb.stream(img, hblank=2)
+        await ClockCycles(dut.s_axi_aclk, 300)
+        done = True
+        await task
+        got.extend(await tb.pop_stream())
+        regions = [v for k, v in got if k == "region"]
+        want = run_frame(img, cfg)
+        assert collections.Counter(map(region_key, regions)) == collections.Counter(map(region_key, want.regions)), \
+            (delay, regions, want.regions)
+        assert [k for k, _ in got][-1] == "frame"

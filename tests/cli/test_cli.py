@@ -107,12 +107,19 @@ def test_rtl_run_gives_the_same_json_as_model_run(tmp_path):
         assert fr["status"]["overflow"] is False
 
 
-def test_demo_runs_the_whole_system_and_prints_its_summary():
-    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "7"], check=False,
-                         capture_output=True, text=True)
+def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "40", "--html",
+                          "--out", str(tmp_path)], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     out = res.stdout
-    assert "camera -> netlist (bt_axi_blob) -> firmware application -> CAN -> DBC" in out
-    assert "7 of 7" in out and "3 of 3, identities stable: True" in out and "lost updates         0" in out
+    assert "readout window) -> netlist of bt_axi_blob over AXI4-Lite -> firmware application -> CAN (virtual)" in out
+    assert "40 of 40 on CAN" in out and "3 of 3 tracked; identities stable: True" in out
+    assert "lost updates         0 (counter gaps), 0 flagged lost" in out
     err = float(out.split("pose error")[1].split("max")[1].split()[0])
     assert err < 0.5
+    for name in ("trajectories.png", "errors.png", "intervals.png", "report.html"):
+        assert (tmp_path / name).stat().st_size > 1000 and f"wrote {tmp_path / name}" in out
+    page = (tmp_path / "report.html").read_text()
+    assert "pose error" in page and 'src="trajectories.png"' in page
+
+

@@ -166,3 +166,79 @@ def test_tracker_status_encoded_in_c_decodes_with_cantools(vals):
                  "bus_off": min(vals[3], 255), "tx_dropped": min(vals[4], 255), "unknown": min(vals[5], 255),
                  "uart_errors": min(vals[6], lim["uart_errors"])}
     assert f.id == 0x121 and bits(frame_bytes(f), 16, 16) == min(vals[2], 65535)
+
+
+def second_decoder_param_reply(data: bytes) -> dict:
+    import struct
+
+    return {"param_cmd": bits(data, 0, 8), "param_result": bits(data, 8, 8), "param": bits(data, 16, 8),
+            "index": bits(data, 24, 4), "count": bits(data, 28, 4),
+            "value": struct.unpack("<f", data[4:8])[0]}
+
+
+def param_send(cfg, cmd, param, index, value=0.0):
+    sig = {10: {"cmd": 10, "set_param": param, "set_index": index, "set_value": value},
+           11: {"cmd": 11, "get_param": param, "get_index": index}}[cmd]
+    payload = DBC.encode_message("COMMAND", sig, strict=False)
+    rx = ffi.new("bt_can_frame *", {"id": 0x080, "dlc": len(payload)})
+    for i, b in enumerate(payload):
+        rx.data[i] = b
+    reply, act = ffi.new("bt_can_frame *"), ffi.new("bt_can_actions *")
+    assert lib.bt_can_command(cfg, rx, reply, act) == 1
+    assert reply.id == 0x082 and reply.dlc == 8
+    data = frame_bytes(reply)
+    by_dbc = DBC.decode_message(0x082, data, decode_choices=False)
+    second = second_decoder_param_reply(data)
+    assert by_dbc["value"] == second["value"] or (math.isnan(by_dbc["value"]) and math.isnan(second["value"]))
+    assert {k: v for k, v in by_dbc.items() if k != "value"} == {k: v for k, v in second.items() if k != "value"}
+    return second, act
+
+
+def test_the_dbc_names_every_parameter_in_the_order_of_the_c_store():
+    names = clib.param_names()
+    for msg, sig in (("COMMAND", "set_param"), ("COMMAND", "get_param"), ("PARAM_REPLY", "param")):
+        choices = DBC.get_message_by_name(msg).get_signal_by_name(sig).choices
+        assert [str(choices[i]) for i in range(len(names))] == list(names) and len(choices) == len(names)
+
+
+@settings(max_examples=300, deadline=None)
+@given(param=st.integers(0, 20), index=st.integers(0, 5),
+       value=st.one_of(st.floats(allow_nan=True, width=32), st.integers(-10, 70000).map(float)))
+def test_any_parameter_over_can_takes_effect_or_changes_nothing(param, index, value):
+    names = clib.param_names()
+    cfg = fresh_config()
+    before = snapshot(cfg)
+    arity = {"roi": 4, "distortion_c": 2, "led_spacing": 2}
+    reply, act = param_send(cfg, 10, param, index, value)
+    assert reply["param_cmd"] == 10 and reply["param"] == param
+    if param >= len(names) or index >= arity.get(names[param], 1):
+        assert reply["param_result"] == 4 and snapshot(cfg) == before and not act.config_changed
+        return
+    name = names[param]
+    assert reply["count"] == arity.get(name, 1)
+    # what the console store says of the same change decides: accepted exactly when bt_config_set accepts
+    ref = fresh_config()
+    vals = ffi.new("bt_values *")
+    lib.bt_config_get(ref, param, vals)
+    vals.v[index] = value
+    ok = lib.bt_config_set(ref, param, vals) == 0
+    if ok:
+        assert reply["param_result"] == 0 and act.config_changed and snapshot(cfg) == snapshot(ref)
+        assert reply["value"] == value or math.isclose(reply["value"], value, rel_tol=1e-6)
+        got, _ = param_send(cfg, 11, param, index)
+        assert got["param_result"] == 0 and got["value"] == reply["value"]
+        assert act.reinit == (name == "robots")
+    else:
+        assert reply["param_result"] == 2 and snapshot(cfg) == before and not act.config_changed
+
+
+def test_param_get_reads_the_defaults_and_short_commands_are_refused():
+    cfg = fresh_config()
+    names = clib.param_names()
+    r, _ = param_send(cfg, 11, names.index("threshold"), 0)
+    assert (r["param_result"], r["value"], r["count"]) == (0, 128.0, 1)
+    r, _ = param_send(cfg, 11, names.index("roi"), 3)
+    assert r["param_result"] == 0 and r["count"] == 4
+    for data in (bytes([10, 0, 0, 0, 0, 0]), bytes([11, 0])):  # one byte short each
+        handled, rep, _ = send(cfg, 0x080, data)
+        assert handled and rep["result"] == 3

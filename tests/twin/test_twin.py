@@ -8,7 +8,7 @@ import cantools
 import pytest
 from blobtrack.robots import default_robots, render
 from blobtrack.rtl.ghdl import ROOT
-from blobtrack.twin import Twin
+from blobtrack.twin import CameraTiming, Twin
 
 DBC = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
 W, H, FRAMES, PITCH_UM = 752, 480, 13, 6.0
@@ -17,13 +17,14 @@ W, H, FRAMES, PITCH_UM = 752, 480, 13, 6.0
 @pytest.fixture(scope="module")
 def run():
     robots = default_robots(W, H, 3)
-    with Twin() as twin:
+    with Twin(camera=CameraTiming(readout=False)) as twin:
         boot = list(twin.console)
         for k in range(FRAMES):
             if k == FRAMES - 1:
                 twin.uart("stream regions on")
                 n_console = len(twin.console)
-            twin.frame(render(robots, k, W, H, seed=k))
+            twin.capture(render(robots, k, W, H, seed=k))
+        twin.run(2000)
         before = [ln for ln in twin.console[n_console:] if ln.startswith("R ")]
         frames = list(twin.can)
         reply = twin.uart("get threshold")
@@ -33,7 +34,8 @@ def run():
         console_after = twin.uart("get threshold")
         bad = twin.uart("set threshold 300")
         n_console = len(twin.console)
-        twin.frame(render(robots, FRAMES, W, H, seed=FRAMES))
+        twin.capture(render(robots, FRAMES, W, H, seed=FRAMES))
+        twin.run(2000)
         after = [ln for ln in twin.console[n_console:] if ln.startswith("R ")]
         last = twin.can[len(frames) + len(after_can):]
         return {"robots": robots, "boot": boot, "can": frames, "reply": reply, "after_can": after_can,

@@ -35,6 +35,11 @@ typedef struct {
     uint64_t (*time_ns)(void *ctx);
     /* UART receive errors (framing, parity, overrun) since start (may be NULL) */
     uint32_t (*uart_errors)(void *ctx);
+    /* the camera's readout window (inclusive sensor pixels) for the frames that start after the
+     * call (may be NULL: the camera reads the whole sensor and the IP's ROI filter selects). With a
+     * readout window the IP sees frames of the window's size, and a smaller window is a shorter
+     * frame: the fast-tracking update rate of thesis 5.1.2. Returns 0, or -1 when refused. */
+    int (*camera_window)(void *ctx, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
 } bt_platform;
 
 #ifdef __cplusplus

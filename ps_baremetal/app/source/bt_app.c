@@ -39,26 +39,37 @@ static void tracker_config(bt_app *a) {
     (void)bt_track_init(&a->trk, &tc); /* every value was range-checked by bt_config */
 }
 
-/* the window the tracker wants next into the IP's ROI registers, remembered with the time */
+/* the window the tracker wants next: into the camera's readout window when the platform has one
+ * (the IP then sees frames of the window's size and filters nothing), else into the IP's ROI
+ * registers; remembered with the time it was written */
 static void write_window(bt_app *a) {
     bt_window w;
     bt_track_window(&a->trk, &w);
-    wr(a, BT_REGS_ROI_START_ADDR, w.x0 | w.y0 << 16);
-    wr(a, BT_REGS_ROI_END_ADDR, w.x1 | w.y1 << 16);
+    uint32_t readout = 0;
+    if (a->plat->camera_window && a->plat->camera_window(a->plat->ctx, w.x0, w.y0, w.x1, w.y1) == 0) readout = 1;
+    if (readout) {
+        wr(a, BT_REGS_ROI_START_ADDR, 0);
+        wr(a, BT_REGS_ROI_END_ADDR, (w.x1 - w.x0) | (w.y1 - w.y0) << 16);
+    } else {
+        wr(a, BT_REGS_ROI_START_ADDR, w.x0 | w.y0 << 16);
+        wr(a, BT_REGS_ROI_END_ADDR, w.x1 | w.y1 << 16);
+    }
     if (a->n_win == BT_APP_WINDOWS) {
         memmove(&a->win[0], &a->win[1], sizeof a->win[0] * (BT_APP_WINDOWS - 1));
         a->n_win--;
     }
     a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR);
     a->win[a->n_win].w = w;
+    a->win[a->n_win].readout = readout;
     a->n_win++;
 }
 
 /* the window a frame that started at cycle_start was captured with */
-static bt_window window_of(const bt_app *a, uint32_t cycle_start) {
-    bt_window w = {0, 0, a->ip_width - 1, a->ip_height - 1, -1};
+static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
+    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0};
+    const bt_app_window *w = &none;
     for (int i = 0; i < a->n_win; i++)
-        if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = a->win[i].w; /* written before it started */
+        if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = &a->win[i]; /* written before it started */
     return w;
 }
 
@@ -114,9 +125,8 @@ static void region(bt_app *a) {
     if (frame != a->pts_frame) a->n_pts = 0, a->pts_frame = frame; /* a frame whose record was lost */
     bt_console_region(&a->con, frame, n, (double)sx / (double)n, (double)sy / (double)n);
     if (a->n_pts == BT_APP_POINTS) return;
-    const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
-    bt_track_point *p = &a->pts[a->n_pts++];
-    bt_optics_undistort(&o, cx, cy, &p->x, &p->y);
+    bt_track_point *p = &a->pts[a->n_pts++]; /* in the frame's coordinates until its record names its window */
+    p->x = cx, p->y = cy;
     p->size = (double)n;
 }
 
@@ -138,10 +148,16 @@ static uint32_t record(bt_app *a) {
     bt_console_frame(&a->con, frame, flags, w[BT_REGS_RECORD_REGIONS_WORD], latency);
     /* a flagged frame (overflow, malformed) may have wrong regions: it is reported, not tracked */
     if (!(flags & ((1u << BT_REGS_RECORD_FLAG_POOL_EXHAUSTED_BIT) | (1u << BT_REGS_RECORD_FLAG_JOIN_OVERFLOW_BIT)))) {
-        const bt_window used = window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
+        const bt_app_window *used = window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
+        const double ox = used->readout ? used->w.x0 : 0.0, oy = used->readout ? used->w.y0 : 0.0;
+        const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
+        for (int i = 0; i < a->n_pts; i++) /* sensor coordinates, then distortion corrected */
+            bt_optics_undistort(&o, a->pts[i].x + ox, a->pts[i].y + oy, &a->pts[i].x, &a->pts[i].y);
+        bt_window full = used->w;
+        if (full.target < 0) full.x1 = a->ip_width - 1, full.y1 = a->ip_height - 1;
         bt_track_out out;
         const uint32_t reinits = a->trk.reinits;
-        if (bt_track_frame(&a->trk, &used, a->pts, a->n_pts, &out) == BT_TRACK_OK) {
+        if (bt_track_frame(&a->trk, &full, a->pts, a->n_pts, &out) == BT_TRACK_OK) {
             a->cnt.reinits += a->trk.reinits - reinits;
             for (int i = 0; i < out.n_poses; i++) {
                 const bt_pose *p = &out.pose[i];

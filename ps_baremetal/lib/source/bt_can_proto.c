@@ -83,6 +83,48 @@ void bt_can_tracker_encode(const bt_can_tracker_status *s, bt_can_frame *f) {
     put_u64(f->data, v);
 }
 
+static uint32_t f32_bits(double v) {
+    const float f = (float)v;
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+static double f32_value(uint32_t u) {
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return (double)f;
+}
+
+/* PARAM_SET / PARAM_GET: one value of any parameter, answered with PARAM_REPLY (value now in effect) */
+static void param_command(bt_config *cfg, uint32_t cmd, uint64_t v, bt_can_frame *out, bt_can_actions *act) {
+    const uint32_t p = (uint32_t)field(v, 8, 8), index = (uint32_t)field(v, 16, 8);
+    uint32_t result = BT_REPLY_OK, count = 0;
+    double now = 0;
+    bt_values x = {0, {0, 0, 0, 0}};
+    if (p < BT_P_COUNT) bt_config_get(cfg, (bt_param)p, &x);
+    count = (uint32_t)x.n;
+    if (p >= BT_P_COUNT || index >= count) {
+        result = BT_REPLY_NO_PARAM;
+    } else if (cmd == BT_CMD_PARAM_SET) {
+        x.v[index] = f32_value((uint32_t)field(v, 24, 32));
+        if (bt_config_set(cfg, (bt_param)p, &x) == BT_CFG_OK) {
+            act->config_changed = 1;
+            act->reinit = p == BT_P_ROBOTS;
+        } else {
+            result = BT_REPLY_RANGE;
+        }
+    }
+    if (p < BT_P_COUNT && index < count) {
+        bt_config_get(cfg, (bt_param)p, &x);
+        now = x.v[index];
+    }
+    out->id = BT_CAN_ID_PARAM_REPLY;
+    out->dlc = 8;
+    put_u64(out->data, place(cmd, 0, 8) | place(result, 8, 8) | place(p, 16, 8) | place(index, 24, 4) |
+                           place(count, 28, 4) | place(f32_bits(now), 32, 32));
+}
+
 static void reply(bt_can_frame *f, uint32_t cmd, uint32_t result, uint32_t value) {
     f->id = BT_CAN_ID_REPLY;
     f->dlc = 8;
@@ -101,13 +143,17 @@ int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *out, bt
     const uint64_t v = get_u64(d);
     const uint32_t cmd = (uint32_t)field(v, 0, 8);
     /* the data bytes each command needs after its command byte */
-    static const uint8_t need[10] = {0, 1, 4, 4, 4, 4, 1, 0, 0, 1};
-    if (cmd == 0 || cmd > 9) {
+    static const uint8_t need[12] = {0, 1, 4, 4, 4, 4, 1, 0, 0, 1, 6, 2};
+    if (cmd == 0 || cmd > BT_CMD_PARAM_GET) {
         reply(out, cmd, BT_REPLY_UNKNOWN, 0);
         return 1;
     }
     if (rx->dlc < 1 + need[cmd]) {
         reply(out, cmd, BT_REPLY_LENGTH, 0);
+        return 1;
+    }
+    if (cmd == BT_CMD_PARAM_SET || cmd == BT_CMD_PARAM_GET) {
+        param_command(cfg, cmd, v, out, act);
         return 1;
     }
     bt_values x = {1, {0, 0, 0, 0}};

@@ -93,8 +93,8 @@ bt_cfg_status bt_config_set(bt_config *c, bt_param p, const bt_values *x) {
         c->can_bitrate = (uint32_t)v[0];
         break;
     case BT_P_CAN_BASE:
-        /* pose ids base..base+15 must not meet the command, reply and the two status ids */
-        if (!is_int(v[0], 0x082, 0x7FF - BT_MAX_ROBOTS + 1) ||
+        /* pose ids base..base+15 must not meet the command, the two replies and the two status ids */
+        if (!is_int(v[0], 0x083, 0x7FF - BT_MAX_ROBOTS + 1) ||
             (v[0] <= BT_CAN_ID_FRAME + 1 && v[0] + BT_MAX_ROBOTS > BT_CAN_ID_FRAME))
             return BT_CFG_RANGE;
         c->can_base_id = (uint32_t)v[0];
