@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from .closed_loop import DrivenRobot, PIController
-from .link import ID_COMMAND, ID_FRAME, POSE_BASE, decode_pose, load_dbc, open_bus
+from .link import ID_COMMAND, ID_FRAME, decode_pose, load_dbc, open_bus
 from .robots import Camera, Circle, Lens, Line, RandomWalk, Robot, Scene, Square
 from .twin import CameraTiming, Twin, TwinSize
 
@@ -284,50 +284,52 @@ def evaluate(res: DemoResult) -> dict:
 
 def summary(res: DemoResult, ev: dict, isr: dict | None) -> list[tuple[str, str]]:
     cfg, pitch = res.cfg, ev["pitch"]
+    rows: list[tuple[str, str]] = []
+
+    def row(name: str, *parts: str) -> None:
+        rows.append((name, "".join(parts)))
 
     def px(v: float) -> str:
         return f"{v:.3f} px ({v * pitch:.2f} um)"
 
-    rows = [("frames", f"{len(res.status)} of {cfg.frames} on CAN ({cfg.sensor} sensor, {cfg.scene} scene, "
-                       f"{cfg.can} bus), {ev['flagged']} flagged")]
+    row("frames", f"{len(res.status)} of {cfg.frames} on CAN ({cfg.sensor} sensor, {cfg.scene} scene, ",
+        f"{cfg.can} bus), {ev['flagged']} flagged")
     if ev["err"]:
-        rows += [("pose error", f"mean {px(statistics.fmean(ev['err']))}, max {px(max(ev['err']))} "
-                                f"(after distortion correction, k = {cfg.k:g})"),
-                 ("without correction", f"the lens moves the robots by mean {px(statistics.fmean(ev['distortion']))}, "
-                                        f"max {px(max(ev['distortion']))} (eq. 5.6 at the true poses)"),
-                 ("angle error", f"mean {statistics.fmean(ev['angle']):.2f} deg, max {max(ev['angle']):.2f} deg")]
+        row("pose error", f"mean {px(statistics.fmean(ev['err']))}, max {px(max(ev['err']))} ",
+            f"(after distortion correction, k = {cfg.k:g})")
+        row("without correction", f"the lens moves the robots by mean {px(statistics.fmean(ev['distortion']))}, ",
+            f"max {px(max(ev['distortion']))} (eq. 5.6 at the true poses)")
+        row("angle error", f"mean {statistics.fmean(ev['angle']):.2f} deg, max {max(ev['angle']):.2f} deg")
     ids_ok = len(set(res.truth.values())) == len(res.truth) and ev["swaps"] == 0
-    rows.append(("robots", f"{len(ev['per_robot'])} of {cfg.robots} tracked; identities stable: {ids_ok} "
-                           f"({ev['swaps']} poses nearer another robot)"))
-    rows.append(("lost updates", f"{ev['lost']} (counter gaps), {ev['lost_flagged']} flagged lost"))
+    row("robots", f"{len(ev['per_robot'])} of {cfg.robots} tracked; identities stable: {ids_ok} ",
+        f"({ev['swaps']} poses nearer another robot)")
+    row("lost updates", f"{ev['lost']} (counter gaps), {ev['lost_flagged']} flagged lost")
     if ev["fast_clocks"]:
         f_roi = CLOCK_HZ / statistics.fmean(ev["fast_clocks"])
-        rows.append(("frame time", f"full frame {statistics.fmean(ev['full_clocks'] or [0]):.0f} clocks, readout window "
-                                   f"{statistics.fmean(ev['fast_clocks']):.0f} clocks: f_ROI {f_roi:.0f} Hz; "
-                                   f"eq. 5.4 f_ROI / c_r = {f_roi / max(1, len(ev['per_robot'])):.0f} Hz a robot"))
+        row("frame time", f"full frame {statistics.fmean(ev['full_clocks'] or [0]):.0f} clocks, readout window ",
+            f"{statistics.fmean(ev['fast_clocks']):.0f} clocks: f_ROI {f_roi:.0f} Hz; ",
+            f"eq. 5.4 f_ROI / c_r = {f_roi / max(1, len(ev['per_robot'])):.0f} Hz a robot")
     for k, iv in sorted(ev["intervals"].items()):
         if len(iv) > 1:
-            rows.append((f"robot {k} updates", f"{len(ev['per_robot'][k])}: {1 / statistics.fmean(iv):.0f} Hz, interval "
-                                               f"{statistics.fmean(iv) * 1e6:.1f} us, jitter (std) "
-                                               f"{statistics.pstdev(iv) * 1e6:.2f} us, min..max "
-                                               f"{min(iv) * 1e6:.1f}..{max(iv) * 1e6:.1f} us"))
+            row(f"robot {k} updates", f"{len(ev['per_robot'][k])}: {1 / statistics.fmean(iv):.0f} Hz, interval ",
+                f"{statistics.fmean(iv) * 1e6:.1f} us, jitter (std) {statistics.pstdev(iv) * 1e6:.2f} us, ",
+                f"min..max {min(iv) * 1e6:.1f}..{max(iv) * 1e6:.1f} us")
     lat = ev["latency"]
     if lat:
-        rows.append(("frame-done latency", f"{min(lat)}..{max(lat)} clocks after the last pixel "
-                                           f"({min(lat) / 100:.2f}..{max(lat) / 100:.2f} us at 100 MHz)"))
+        row("frame-done latency", f"{min(lat)}..{max(lat)} clocks after the last pixel ",
+            f"({min(lat) / 100:.2f}..{max(lat) / 100:.2f} us at 100 MHz)")
     if isr:
-        rows.append(("ISR (QEMU)", f"{isr['base']:.0f} + {isr['per_region']:.0f} x regions + {isr['per_pose']:.0f} x "
-                                   f"poses ARM instructions a frame (make bench, {isr.get('machine', '?')})"))
+        row("ISR (QEMU)", f"{isr['base']:.0f} + {isr['per_region']:.0f} x regions + {isr['per_pose']:.0f} x ",
+            f"poses ARM instructions a frame (make bench, {isr.get('machine', '?')})")
     else:
-        rows.append(("ISR (QEMU)", "not measured on this machine yet: make bench"))
+        row("ISR (QEMU)", "not measured on this machine yet: make bench")
     if res.closed_loop:
         e = [x for _, _, x in res.closed_loop]
         settled = [x for t, _, x in res.closed_loop if t > 0.01]
-        rows.append(("closed loop", f"eq. 5.10 (K_P 1, K_I 0.05): trajectory error mean {px(statistics.fmean(e))}, "
-                                    f"max {px(max(e))}; after 10 ms max {px(max(settled or [0]))}"))
-    rows.append(("simulation", f"{res.clocks} clocks ({res.clocks / CLOCK_HZ * 1e3:.2f} ms simulated) in "
-                               f"{res.wall_s:.1f} s ({res.clocks / max(res.wall_s, 1e-9) / 1e6:.2f} M clocks/s); "
-                               f"bus errors {res.bus_errors}"))
+        row("closed loop", f"eq. 5.10 (K_P 1, K_I 0.05): trajectory error mean {px(statistics.fmean(e))}, ",
+            f"max {px(max(e))}; after 10 ms max {px(max(settled or [0]))}")
+    row("simulation", f"{res.clocks} clocks ({res.clocks / CLOCK_HZ * 1e3:.2f} ms simulated) in ",
+        f"{res.wall_s:.1f} s ({res.clocks / max(res.wall_s, 1e-9) / 1e6:.2f} M clocks/s); bus errors {res.bus_errors}")
     return rows
 
 
