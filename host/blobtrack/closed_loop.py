@@ -57,9 +57,7 @@ class DrivenRobot:
     def command(self, t: float, s: np.ndarray, dt: float) -> None:
         start = self._at(t)
         real = self.gain * s + np.array([self.drift[0] * dt, self.drift[1] * dt, 0.0])
-        self.history.append(Segment(t, t + dt, start, real))
-        if len(self.history) > 64:  # frames render at most a few updates into the past
-            del self.history[1:-32]
+        self.history.append(Segment(t, t + dt, start, real))  # kept whole: the ground truth of every frame
 
 
 @dataclass
