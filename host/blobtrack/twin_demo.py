@@ -12,6 +12,7 @@ eq. 5.10); commands from the bus reach the firmware. The summary compares what t
 with the scene's ground truth."""
 from __future__ import annotations
 
+import collections
 import itertools
 import math
 import statistics
@@ -22,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .closed_loop import DrivenRobot, PIController
-from .link import ID_COMMAND, ID_FRAME, decode_pose, load_dbc, open_bus
+from .link import ID_COMMAND, ID_FRAME, ID_REPLY, decode_pose, load_dbc, open_bus
 from .robots import Camera, Circle, Lens, Line, RandomWalk, Robot, Scene, Square
 from .twin import CameraTiming, Twin, TwinSize
 
@@ -128,8 +129,17 @@ class HostNode:
         self.poses: list[Received] = []
         self.frame = -1
         self.other = 0
+        self.answer = False
+        self.answers: list[dict] = []
 
     def handle(self, ident: int, data: bytes, clock: int) -> Received | None:
+        if ident == ID_REPLY and self.db.decode_message(ID_REPLY, data)["reply_cmd"] == 8:
+            self.answer = True  # a status request's answer follows: not a frame's status
+            return None
+        if ident == ID_FRAME and self.answer:
+            self.answer = False
+            self.answers.append(self.db.decode_message(ID_FRAME, data))
+            return None
         if ident == ID_FRAME:
             s = self.db.decode_message(ID_FRAME, data)
             # frame numbers are modulo 65536 on CAN: unwrap against the last one
@@ -158,8 +168,6 @@ def _configure(twin: Twin, cfg: DemoConfig, scene: Scene, pitch: float) -> None:
 
 def run(cfg: DemoConfig, progress=None) -> DemoResult:
     """Run the twin: scene -> camera -> netlist -> firmware -> CAN bus -> host node."""
-    import can
-
     w, h, pitch = SENSORS[cfg.sensor]
     scene, ctrl = make_scene(cfg)
     t0 = time.perf_counter()
@@ -169,7 +177,9 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     frames: list[FrameMeta] = []
     loop_err: list[tuple[float, int, float]] = []
     commands = sorted(cfg.commands)
-    sent = 0
+    sent = pending = 0
+    own: collections.Counter = collections.Counter()
+    echo = own if cfg.can != "virtual" else None  # only udp_multicast echoes a node's frames
     try:
         with Twin(TwinSize(w, h), cfg.camera) as twin:
             build_s = time.perf_counter() - t0
@@ -182,30 +192,30 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                 t = scene.exposure_time(e.clock / CLOCK_HZ)
                 frames.append(FrameMeta(e.window, e.clock, t))
                 twin.frame(scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6))
-                out = twin.can[sent:]
+                pending += _forward(twin, tracker_bus, sent, echo)
                 sent = len(twin.can)
-                for ident, data in out:
-                    tracker_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
                 # the host node: every frame the tracker sent (udp_multicast delivers a little later)
-                got, deadline = 0, time.monotonic() + 5.0
-                while got < len(out) and time.monotonic() < deadline:
+                deadline = time.monotonic() + 5.0
+                while pending and time.monotonic() < deadline:
                     m = host_bus.recv(timeout=0.0 if cfg.can == "virtual" else 0.05)
                     if m is None:
                         continue
                     if m.is_extended_id or m.arbitration_id == ID_COMMAND:
                         continue  # another host's command: for the tracker, not for this node
-                    got += 1
+                    pending -= 1
                     r = host.handle(m.arbitration_id, bytes(m.data), twin.clocks)
                     if r is not None and ctrl and not r.pose.lost and r.pose.robot < len(ctrl):
                         _control(ctrl, scene, r, frames, pitch, twin.clocks / CLOCK_HZ, loop_err)
-                # frames from other nodes (commands from another process) to the tracker
+                # frames from other nodes (commands from another process) to the tracker; replies at once
                 while (m := tracker_bus.recv(timeout=0.0)) is not None:
+                    key = (m.arbitration_id, bytes(m.data))
+                    if own[key]:
+                        own[key] -= 1
+                        continue
                     if not m.is_extended_id and not m.is_error_frame and m.dlc <= 8:
                         twin.can_send(m.arbitration_id, bytes(m.data))
-                        if twin.can[sent:]:  # a reply: onto the bus at once
-                            for ident, data in twin.can[sent:]:
-                                tracker_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
-                            sent = len(twin.can)
+                        pending += _forward(twin, tracker_bus, sent, echo)
+                        sent = len(twin.can)
                 if progress:
                     progress(1)
             clocks, console, bus_errors = twin.clocks, list(twin.console), twin.bus_errors
@@ -216,6 +226,19 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     truth = _identities(host.poses, frames, scene)
     return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, console, bus_errors,
                       loop_err)
+
+
+def _forward(twin: Twin, bus, sent: int, own: collections.Counter | None) -> int:
+    """The tracker's new CAN frames onto the bus; how many. own counts them: udp_multicast delivers
+    a node's frames back to it, a CAN controller never receives its own."""
+    import can
+
+    out = twin.can[sent:]
+    for ident, data in out:
+        bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
+        if own is not None:
+            own[(ident, bytes(data))] += 1
+    return len(out)
 
 
 def _control(ctrl, scene, r: Received, frames, pitch, now, loop_err) -> None:

@@ -171,14 +171,23 @@ def test_tracker_status_encoded_in_c_decodes_with_cantools(vals):
 def second_decoder_param_reply(data: bytes) -> dict:
     import struct
 
-    return {"param_cmd": bits(data, 0, 8), "param_result": bits(data, 8, 8), "param": bits(data, 16, 8),
-            "index": bits(data, 24, 4), "count": bits(data, 28, 4),
-            "value": struct.unpack("<f", data[4:8])[0]}
+    out = {"param_cmd": bits(data, 0, 8), "param_result": bits(data, 8, 8), "param": bits(data, 16, 8),
+           "index": bits(data, 24, 3), "count": bits(data, 27, 3), "is_integer": bits(data, 30, 1)}
+    if out["is_integer"]:
+        out["int_value"] = bits(data, 32, 32)
+    else:
+        out["value"] = struct.unpack("<f", data[4:8])[0]
+    return out
+
+
+INT_PARAMS = {"threshold", "weight", "min_count", "max_count", "roi", "line_width", "can_bitrate", "can_base",
+              "robots", "lost_limit", "roi_half"}  # docs/protocol.md: exact over CAN (command 12, int_value)
 
 
 def param_send(cfg, cmd, param, index, value=0.0):
     sig = {10: {"cmd": 10, "set_param": param, "set_index": index, "set_value": value},
-           11: {"cmd": 11, "get_param": param, "get_index": index}}[cmd]
+           11: {"cmd": 11, "get_param": param, "get_index": index},
+           12: {"cmd": 12, "seti_param": param, "seti_index": index, "seti_value": int(value)}}[cmd]
     payload = DBC.encode_message("COMMAND", sig, strict=False)
     rx = ffi.new("bt_can_frame *", {"id": 0x080, "dlc": len(payload)})
     for i, b in enumerate(payload):
@@ -189,34 +198,41 @@ def param_send(cfg, cmd, param, index, value=0.0):
     data = frame_bytes(reply)
     by_dbc = DBC.decode_message(0x082, data, decode_choices=False)
     second = second_decoder_param_reply(data)
-    assert by_dbc["value"] == second["value"] or (math.isnan(by_dbc["value"]) and math.isnan(second["value"]))
-    assert {k: v for k, v in by_dbc.items() if k != "value"} == {k: v for k, v in second.items() if k != "value"}
+    nan = "value" in second and math.isnan(second["value"]) and math.isnan(by_dbc["value"])
+    assert by_dbc == second or nan
+    second["now"] = second.get("int_value", second.get("value"))
     return second, act
 
 
 def test_the_dbc_names_every_parameter_in_the_order_of_the_c_store():
     names = clib.param_names()
-    for msg, sig in (("COMMAND", "set_param"), ("COMMAND", "get_param"), ("PARAM_REPLY", "param")):
+    for msg, sig in (("COMMAND", "set_param"), ("COMMAND", "get_param"), ("COMMAND", "seti_param"),
+                     ("PARAM_REPLY", "param")):
         choices = DBC.get_message_by_name(msg).get_signal_by_name(sig).choices
         assert [str(choices[i]) for i in range(len(names))] == list(names) and len(choices) == len(names)
 
 
-@settings(max_examples=300, deadline=None)
-@given(param=st.integers(0, 20), index=st.integers(0, 5),
-       value=st.one_of(st.floats(allow_nan=True, width=32), st.integers(-10, 70000).map(float)))
-def test_any_parameter_over_can_takes_effect_or_changes_nothing(param, index, value):
+@settings(max_examples=400, deadline=None)
+@given(param=st.integers(0, 20), index=st.integers(0, 5), cmd=st.sampled_from([10, 12]),
+       value=st.one_of(st.floats(allow_nan=True, width=32), st.integers(-10, 70000).map(float),
+                       st.integers(0, 2**32 - 1).map(float)))
+def test_any_parameter_over_can_takes_effect_or_changes_nothing(param, index, cmd, value):
     names = clib.param_names()
+    if cmd == 12:
+        if not (math.isfinite(value) and 0 <= value < 2**32):
+            return
+        value = float(int(value))
     cfg = fresh_config()
     before = snapshot(cfg)
     arity = {"roi": 4, "distortion_c": 2, "led_spacing": 2}
-    reply, act = param_send(cfg, 10, param, index, value)
-    assert reply["param_cmd"] == 10 and reply["param"] == param
+    reply, act = param_send(cfg, cmd, param, index, value)
+    assert reply["param_cmd"] == cmd and reply["param"] == param
     if param >= len(names) or index >= arity.get(names[param], 1):
         assert reply["param_result"] == 4 and snapshot(cfg) == before and not act.config_changed
         return
     name = names[param]
-    assert reply["count"] == arity.get(name, 1)
-    # what the console store says of the same change decides: accepted exactly when bt_config_set accepts
+    assert reply["count"] == arity.get(name, 1) and reply["is_integer"] == (name in INT_PARAMS)
+    # the console's store decides: accepted exactly when bt_config_set accepts the same values
     ref = fresh_config()
     vals = ffi.new("bt_values *")
     lib.bt_config_get(ref, param, vals)
@@ -224,21 +240,25 @@ def test_any_parameter_over_can_takes_effect_or_changes_nothing(param, index, va
     ok = lib.bt_config_set(ref, param, vals) == 0
     if ok:
         assert reply["param_result"] == 0 and act.config_changed and snapshot(cfg) == snapshot(ref)
-        assert reply["value"] == value or math.isclose(reply["value"], value, rel_tol=1e-6)
+        assert reply["now"] == value or math.isclose(reply["now"], value, rel_tol=1e-6)
         got, _ = param_send(cfg, 11, param, index)
-        assert got["param_result"] == 0 and got["value"] == reply["value"]
+        assert got["param_result"] == 0 and got["now"] == reply["now"]
         assert act.reinit == (name == "robots")
     else:
         assert reply["param_result"] == 2 and snapshot(cfg) == before and not act.config_changed
 
 
-def test_param_get_reads_the_defaults_and_short_commands_are_refused():
+def test_param_get_reads_the_defaults_exactly_and_short_commands_are_refused():
     cfg = fresh_config()
     names = clib.param_names()
     r, _ = param_send(cfg, 11, names.index("threshold"), 0)
-    assert (r["param_result"], r["value"], r["count"]) == (0, 128.0, 1)
+    assert (r["param_result"], r["now"], r["count"], r["is_integer"]) == (0, 128, 1, 1)
+    r, _ = param_send(cfg, 11, names.index("max_count"), 0)
+    assert r["now"] == 2**32 - 1  # exact: an integer parameter is not rounded to single precision
     r, _ = param_send(cfg, 11, names.index("roi"), 3)
     assert r["param_result"] == 0 and r["count"] == 4
-    for data in (bytes([10, 0, 0, 0, 0, 0]), bytes([11, 0])):  # one byte short each
+    r, _ = param_send(cfg, 11, names.index("distortion_k"), 0)
+    assert r["is_integer"] == 0 and r["now"] == 0.0
+    for data in (bytes([10, 0, 0, 0, 0, 0]), bytes([11, 0]), bytes([12, 0, 0, 0, 0, 0])):  # one byte short each
         handled, rep, _ = send(cfg, 0x080, data)
         assert handled and rep["result"] == 3

@@ -47,6 +47,9 @@ typedef struct {
     uint32_t pts_frame;
     uint64_t frame_ns;                    /* handler time spent on the current frame so far */
     uint32_t frame_regions, frame_poses;  /* its regions and the poses its record gave */
+    uint32_t pose_sent[BT_MAX_ROBOTS];    /* pose messages sent per robot: the CAN counter (never reset,
+                                             so a receiver counts only lost frames, not re-initialisations) */
+    uint32_t last_latency;                /* the last frame record's frame-done latency, clocks */
 } bt_app;
 
 bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_width, uint32_t image_height);

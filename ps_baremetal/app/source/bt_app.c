@@ -140,6 +140,7 @@ static uint32_t record(bt_app *a) {
     if (flags) a->cnt.frames_flagged++;
     if (frame != a->pts_frame) a->n_pts = 0; /* no region of this frame arrived */
     const uint32_t latency = w[BT_REGS_RECORD_CYCLE_DONE_WORD] - w[BT_REGS_RECORD_CYCLE_LAST_WORD];
+    a->last_latency = latency;
     bt_can_frame f;
     const bt_can_frame_status s = {frame, flags, w[BT_REGS_RECORD_REGIONS_WORD], latency,
                                    w[BT_REGS_RECORD_FIFO_DROPPED_WORD]};
@@ -165,11 +166,13 @@ static uint32_t record(bt_app *a) {
                 double deg = p->phi * kRadToDeg;
                 if (deg < 0) deg += 360.0;
                 const uint32_t corrected = a->cfg.dist_k != 0;
-                const bt_can_pose cp = {(uint32_t)p->robot, x_um, y_um, deg, p->counter, (p->status & BT_POSE_LOST) != 0,
+                const uint32_t counter = a->pose_sent[p->robot % BT_MAX_ROBOTS]++;
+                const bt_can_pose cp = {(uint32_t)p->robot, x_um, y_um, deg, counter, (p->status & BT_POSE_LOST) != 0,
                                         (p->status & BT_POSE_INIT) != 0, corrected};
                 bt_can_pose_encode(a->cfg.can_base_id, &cp, &f);
                 can_send(a, &f);
                 bt_pose q = *p;
+                q.counter = counter;
                 q.status |= corrected ? BT_POSE_CORRECTED : 0;
                 bt_console_pose(&a->con, &q, x_um, y_um, deg);
                 a->cnt.poses++;
@@ -230,9 +233,9 @@ void bt_app_poll(bt_app *a) {
         if (act.config_changed) a->con.config_changed = 1;
         if (act.reinit) a->con.reinit_request = 1;
         if (act.status) {
+            /* the frames done so far, the last frame's regions and frame-done latency (as in its record) */
             const bt_can_frame_status s = {rd(a, BT_REGS_FRAME_COUNTER_ADDR), 0, rd(a, BT_REGS_LAST_FRAME_REGIONS_ADDR),
-                                           rd(a, BT_REGS_CYCLE_FRAME_END_ADDR) - rd(a, BT_REGS_CYCLE_FRAME_START_ADDR),
-                                           rd(a, BT_REGS_FIFO_DROPPED_ADDR)};
+                                           a->last_latency, rd(a, BT_REGS_FIFO_DROPPED_ADDR)};
             bt_can_status_encode(&s, &reply);
             can_send(a, &reply);
             const bt_can_tracker_status ts = {a->cnt.tec, a->cnt.rec, a->cnt.can_errors, a->cnt.can_bus_off,

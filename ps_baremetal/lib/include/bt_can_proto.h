@@ -48,7 +48,9 @@ enum { BT_CAN_ID_TRACKER = 0x121 };
 enum {
     BT_CMD_SET_THRESHOLD = 1, BT_CMD_SET_MIN_COUNT = 2, BT_CMD_SET_MAX_COUNT = 3, BT_CMD_SET_ROI_START = 4,
     BT_CMD_SET_ROI_END = 5, BT_CMD_SET_ROBOTS = 6, BT_CMD_REINIT = 7, BT_CMD_STATUS = 8, BT_CMD_SET_WEIGHT = 9,
-    BT_CMD_PARAM_SET = 10, BT_CMD_PARAM_GET = 11 /* any parameter of bt_config by number, one value (float32) */
+    /* any parameter of bt_config by number, one value at a time: 10 sets a real value (IEEE single),
+     * 12 an integer value (uint32, exact), 11 reads one (the reply says which of the two it is) */
+    BT_CMD_PARAM_SET = 10, BT_CMD_PARAM_GET = 11, BT_CMD_PARAM_SET_INT = 12
 };
 enum { BT_REPLY_OK = 0, BT_REPLY_UNKNOWN = 1, BT_REPLY_RANGE = 2, BT_REPLY_LENGTH = 3, BT_REPLY_NO_PARAM = 4 };
 enum { BT_CAN_ID_PARAM_REPLY = 0x082 };  /* the reply to PARAM_SET and PARAM_GET */

@@ -96,18 +96,25 @@ static double f32_value(uint32_t u) {
     return (double)f;
 }
 
-/* PARAM_SET / PARAM_GET: one value of any parameter, answered with PARAM_REPLY (value now in effect) */
+/* the parameters whose values are integers (PARAM_GET answers them as uint32, exactly) */
+static int param_is_int(uint32_t p) {
+    return !(p == BT_P_DIST_C || p == BT_P_DIST_K || p == BT_P_PIXEL_PITCH || p == BT_P_LED_SPACING);
+}
+
+/* PARAM_SET, PARAM_SET_INT, PARAM_GET: one value of any parameter, answered with PARAM_REPLY (the
+ * value now in effect) */
 static void param_command(bt_config *cfg, uint32_t cmd, uint64_t v, bt_can_frame *out, bt_can_actions *act) {
     const uint32_t p = (uint32_t)field(v, 8, 8), index = (uint32_t)field(v, 16, 8);
-    uint32_t result = BT_REPLY_OK, count = 0;
+    uint32_t result = BT_REPLY_OK;
     double now = 0;
     bt_values x = {0, {0, 0, 0, 0}};
     if (p < BT_P_COUNT) bt_config_get(cfg, (bt_param)p, &x);
-    count = (uint32_t)x.n;
+    const uint32_t count = (uint32_t)x.n, is_int = p < BT_P_COUNT && param_is_int(p);
     if (p >= BT_P_COUNT || index >= count) {
         result = BT_REPLY_NO_PARAM;
-    } else if (cmd == BT_CMD_PARAM_SET) {
-        x.v[index] = f32_value((uint32_t)field(v, 24, 32));
+    } else if (cmd != BT_CMD_PARAM_GET) {
+        const uint32_t raw = (uint32_t)field(v, 24, 32);
+        x.v[index] = cmd == BT_CMD_PARAM_SET_INT ? (double)raw : f32_value(raw);
         if (bt_config_set(cfg, (bt_param)p, &x) == BT_CFG_OK) {
             act->config_changed = 1;
             act->reinit = p == BT_P_ROBOTS;
@@ -119,10 +126,11 @@ static void param_command(bt_config *cfg, uint32_t cmd, uint64_t v, bt_can_frame
         bt_config_get(cfg, (bt_param)p, &x);
         now = x.v[index];
     }
+    const uint32_t value = is_int ? (uint32_t)now : f32_bits(now);
     out->id = BT_CAN_ID_PARAM_REPLY;
     out->dlc = 8;
-    put_u64(out->data, place(cmd, 0, 8) | place(result, 8, 8) | place(p, 16, 8) | place(index, 24, 4) |
-                           place(count, 28, 4) | place(f32_bits(now), 32, 32));
+    put_u64(out->data, place(cmd, 0, 8) | place(result, 8, 8) | place(p, 16, 8) | place(index, 24, 3) |
+                           place(count, 27, 3) | place(is_int, 30, 1) | place(value, 32, 32));
 }
 
 static void reply(bt_can_frame *f, uint32_t cmd, uint32_t result, uint32_t value) {
@@ -143,8 +151,8 @@ int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *out, bt
     const uint64_t v = get_u64(d);
     const uint32_t cmd = (uint32_t)field(v, 0, 8);
     /* the data bytes each command needs after its command byte */
-    static const uint8_t need[12] = {0, 1, 4, 4, 4, 4, 1, 0, 0, 1, 6, 2};
-    if (cmd == 0 || cmd > BT_CMD_PARAM_GET) {
+    static const uint8_t need[13] = {0, 1, 4, 4, 4, 4, 1, 0, 0, 1, 6, 2, 6};
+    if (cmd == 0 || cmd > BT_CMD_PARAM_SET_INT) {
         reply(out, cmd, BT_REPLY_UNKNOWN, 0);
         return 1;
     }
@@ -152,7 +160,7 @@ int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *out, bt
         reply(out, cmd, BT_REPLY_LENGTH, 0);
         return 1;
     }
-    if (cmd == BT_CMD_PARAM_SET || cmd == BT_CMD_PARAM_GET) {
+    if (cmd >= BT_CMD_PARAM_SET) {
         param_command(cfg, cmd, v, out, act);
         return 1;
     }
