@@ -74,37 +74,51 @@ def write_replay(path: Path, images: list[np.ndarray], cfg: Config, period_us: i
     return per_frame
 
 
-def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int) -> list[dict]:
+def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int, *, readout: bool = False,
+                   settings: dict | None = None, windows: list | None = None) -> list[dict]:
     """What the application must send: the same C library (built for the host) on the same regions
-    with the application's defaults (bt_config_defaults, the image size of the replay)."""
+    with the application's defaults (bt_config_defaults, the image size of the replay) changed by
+    `settings` (robots, pixel_pitch, distortion_k, distortion_c, led_spacing). readout: each frame's
+    regions are in the coordinates of the window the tracker asked for (a camera readout window);
+    the windows are appended to `windows` when given."""
     ffi, lib = clib.ffi_lib()
     cfg = ffi.new("bt_config *")
     lib.bt_config_defaults(cfg)
-    tc = ffi.new("bt_track_config *", {"robots": cfg.robots, "spacing_min": cfg.led_spacing_min,
-                                       "spacing_max": cfg.led_spacing_max, "lost_limit": cfg.lost_limit,
-                                       "roi_half": cfg.roi_half, "width": width, "height": height, "size_ratio": 0})
+    st = settings or {}
+    robots = st.get("robots", cfg.robots)
+    smin, smax = st.get("led_spacing", (cfg.led_spacing_min, cfg.led_spacing_max))
+    pitch, k = st.get("pixel_pitch", cfg.pixel_pitch_um), st.get("distortion_k", cfg.dist_k)
+    cx, cy = st.get("distortion_c", (width / 2, height / 2))
+    tc = ffi.new("bt_track_config *", {"robots": robots, "spacing_min": smin, "spacing_max": smax,
+                                       "lost_limit": cfg.lost_limit, "roi_half": cfg.roi_half, "width": width,
+                                       "height": height, "size_ratio": 0})
     t = ffi.new("bt_tracker *")
     assert lib.bt_track_init(t, tc) == 0
     win, out = ffi.new("bt_window *"), ffi.new("bt_track_out *")
-    optics = ffi.new("bt_optics *", {"cx": width / 2, "cy": height / 2, "k": cfg.dist_k, "pitch_um": cfg.pixel_pitch_um})
+    optics = ffi.new("bt_optics *", {"cx": cx, "cy": cy, "k": k, "pitch_um": pitch})
     xu, yu = ffi.new("double *"), ffi.new("double *")
-    poses = []
-    for k, regions in enumerate(regions_per_frame):
+    poses, sent = [], [0] * 16
+    for f, regions in enumerate(regions_per_frame):
         lib.bt_track_window(t, win)
+        if windows is not None:
+            windows.append((win.x0, win.y0, win.x1, win.y1))
+        ox, oy = (win.x0, win.y0) if readout else (0, 0)
         pts = []
         for r in regions[:64]:
             d = clib.derive(r)
             x, y = (d["wcog_x"], d["wcog_y"]) if d["has_wcog"] else (d["cog_x"], d["cog_y"])
-            lib.bt_optics_undistort(optics, x, y, xu, yu)
+            lib.bt_optics_undistort(optics, x + ox, y + oy, xu, yu)
             pts.append({"x": xu[0], "y": yu[0], "size": r["count"]})
         arr = ffi.new("bt_track_point[]", pts or 1)
-        lib.bt_track_frame(t, win, arr, len(pts), out)
+        full = ffi.new("bt_window *", {"x0": win.x0, "y0": win.y0, "x1": win.x1, "y1": win.y1, "target": win.target})
+        lib.bt_track_frame(t, full, arr, len(pts), out)
         for i in range(out.n_poses):
             p = out.pose[i]
             deg = np.degrees(p.phi) % 360.0
-            poses.append({"frame": k, "robot": p.robot, "x_um": p.x * cfg.pixel_pitch_um,
-                          "y_um": p.y * cfg.pixel_pitch_um, "angle": deg, "counter": p.counter % 32,
-                          "lost": int(bool(p.status & 1)), "initialising": int(bool(p.status & 2))})
+            poses.append({"frame": f, "robot": p.robot, "x_um": p.x * pitch, "y_um": p.y * pitch, "angle": deg,
+                          "counter": sent[p.robot] % 32, "lost": int(bool(p.status & 1)),
+                          "initialising": int(bool(p.status & 2))})
+            sent[p.robot] += 1
     return poses
 
 

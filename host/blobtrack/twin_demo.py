@@ -48,7 +48,9 @@ class DemoConfig:
     channel: str | None = None
     closed_loop: bool = False
     speed: float = 1.0              # scales every robot's speed
-    commands: list[tuple[int, str]] = field(default_factory=list)  # (frame, console line) for tests
+    commands: list[tuple[int, str]] = field(default_factory=list)  # (frame, console line) before that frame
+    can_commands: list[tuple[int, int, bytes]] = field(default_factory=list)  # (frame, id, data) from another node
+    keep_images: bool = False       # keep every streamed window (tests compare engines on them)
 
 
 def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
@@ -83,7 +85,7 @@ def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
             j = i - 1 if cfg.scene == "mixed" else i
             pair, side = j // 2, (-1) ** j
             cx, cy = w / 2, h * (0.5 + 0.25 * ((pair % 3) - 1))
-            path = Line(cx - 120 * sx, cy + 17 * side, cx + 120 * sx, cy + 17 * side, 0.08 / v, phase=0.0 if side > 0 else 0.5)
+            path = Line(cx - 120 * sx, cy + 17 * side, cx + 120 * sx, cy + 17 * side, 0.08 / v, phase=0.15 if side > 0 else 0.75)
         robots.append(Robot(path))
     cam = Camera(w, h, exposure_us=cfg.exposure_us, led_flux=230.0 / cfg.exposure_us, read_noise=cfg.read_noise,
                  gain_e=cfg.gain_e)
@@ -118,6 +120,8 @@ class DemoResult:
     console: list[str]
     bus_errors: int
     closed_loop: list[tuple[float, int, float]] = field(default_factory=list)  # (t, robot, trajectory error px)
+    images: list = field(default_factory=list)
+    replies: list[tuple[int, dict]] = field(default_factory=list)  # (frame, REPLY) the command node received
 
 
 class HostNode:
@@ -168,6 +172,8 @@ def _configure(twin: Twin, cfg: DemoConfig, scene: Scene, pitch: float) -> None:
 
 def run(cfg: DemoConfig, progress=None) -> DemoResult:
     """Run the twin: scene -> camera -> netlist -> firmware -> CAN bus -> host node."""
+    import can
+
     w, h, pitch = SENSORS[cfg.sensor]
     scene, ctrl = make_scene(cfg)
     t0 = time.perf_counter()
@@ -177,6 +183,10 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     frames: list[FrameMeta] = []
     loop_err: list[tuple[float, int, float]] = []
     commands = sorted(cfg.commands)
+    can_commands = sorted(cfg.can_commands, key=lambda c: c[0])
+    images: list = []
+    replies: list[tuple[int, dict]] = []
+    cmd_bus = open_bus(cfg.can, cfg.channel) if can_commands else None  # a third node: a host sending commands
     sent = pending = 0
     own: collections.Counter = collections.Counter()
     echo = own if cfg.can != "virtual" else None  # only udp_multicast echoes a node's frames
@@ -188,10 +198,20 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
             for k in range(cfg.frames):
                 while commands and commands[0][0] == k:
                     twin.uart(commands.pop(0)[1])
+                while can_commands and can_commands[0][0] == k:
+                    _, ident, data = can_commands.pop(0)
+                    cmd_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
+                    time.sleep(0 if cfg.can == "virtual" else 0.05)
+                    _deliver(twin, tracker_bus, own)
+                    pending += _forward(twin, tracker_bus, sent, echo)
+                    sent = len(twin.can)
                 e = twin.expose()
                 t = scene.exposure_time(e.clock / CLOCK_HZ)
                 frames.append(FrameMeta(e.window, e.clock, t))
-                twin.frame(scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6))
+                img = scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6)
+                if cfg.keep_images:
+                    images.append(img)
+                twin.frame(img)
                 pending += _forward(twin, tracker_bus, sent, echo)
                 sent = len(twin.can)
                 # the host node: every frame the tracker sent (udp_multicast delivers a little later)
@@ -207,25 +227,38 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                     if r is not None and ctrl and not r.pose.lost and r.pose.robot < len(ctrl):
                         _control(ctrl, scene, r, frames, pitch, twin.clocks / CLOCK_HZ, loop_err)
                 # frames from other nodes (commands from another process) to the tracker; replies at once
-                while (m := tracker_bus.recv(timeout=0.0)) is not None:
-                    key = (m.arbitration_id, bytes(m.data))
-                    if own[key]:
-                        own[key] -= 1
-                        continue
-                    if not m.is_extended_id and not m.is_error_frame and m.dlc <= 8:
-                        twin.can_send(m.arbitration_id, bytes(m.data))
-                        pending += _forward(twin, tracker_bus, sent, echo)
-                        sent = len(twin.can)
+                if _deliver(twin, tracker_bus, own):
+                    pending += _forward(twin, tracker_bus, sent, echo)
+                    sent = len(twin.can)
+                while cmd_bus is not None and (m := cmd_bus.recv(timeout=0.0)) is not None:
+                    if m.arbitration_id == ID_REPLY:
+                        replies.append((k, host.db.decode_message(ID_REPLY, bytes(m.data))))
                 if progress:
                     progress(1)
             clocks, console, bus_errors = twin.clocks, list(twin.console), twin.bus_errors
     finally:
         tracker_bus.shutdown()
         host_bus.shutdown()
+        if cmd_bus is not None:
+            cmd_bus.shutdown()
     wall = time.perf_counter() - t0 - build_s
     truth = _identities(host.poses, frames, scene)
     return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, console, bus_errors,
-                      loop_err)
+                      loop_err, images, replies)
+
+
+def _deliver(twin: Twin, bus, own: collections.Counter) -> int:
+    """Frames other nodes sent to the tracker (its own udp_multicast echoes dropped); how many."""
+    n = 0
+    while (m := bus.recv(timeout=0.0)) is not None:
+        key = (m.arbitration_id, bytes(m.data))
+        if own[key]:
+            own[key] -= 1
+            continue
+        if not m.is_extended_id and not m.is_error_frame and m.dlc <= 8:
+            twin.can_send(m.arbitration_id, bytes(m.data))
+            n += 1
+    return n
 
 
 def _forward(twin: Twin, bus, sent: int, own: collections.Counter | None) -> int:

@@ -90,7 +90,8 @@ typedef enum { BT_TRACK_OK = 0, BT_TRACK_BAD_CONFIG = -1, BT_TRACK_BAD_WINDOW = 
 bt_track_status bt_track_init(bt_tracker *t, const bt_track_config *cfg);
 /* a re-initialisation at the next frame (a command, or a robot powered on) */
 void bt_track_reinit(bt_tracker *t);
-/* the window the next frame should cover */
+/* the window the next frame should cover: the whole frame (initialisation), or 2 roi_half + 1 pixels
+ * square around the next robot, shifted inside the image: every fast frame has the same size */
 void bt_track_window(const bt_tracker *t, bt_window *w);
 /* One frame's region centres, captured with `used` (a window from bt_track_window). */
 bt_track_status bt_track_frame(bt_tracker *t, const bt_window *used, const bt_track_point *pts, int n,

@@ -39,10 +39,18 @@ bt_track_status bt_track_init(bt_tracker *t, const bt_track_config *cfg) {
 
 void bt_track_reinit(bt_tracker *t) { t->force_init = 1; }
 
-static uint32_t clampu(double v, uint32_t hi) {
-    if (!(v > 0)) return 0;
-    if (v >= hi) return hi;
-    return (uint32_t)v;
+/* [x0, x0 + 2 half] around centre c, shifted inside [0, size - 1] (all of it when the image is smaller):
+ * every fast-tracking window has the same size, so every fast frame takes the same time */
+static void span(double c, uint32_t half, uint32_t size, uint32_t *lo, uint32_t *hi) {
+    const double len = 2.0 * half + 1.0;
+    if (len >= (double)size) {
+        *lo = 0, *hi = size - 1;
+        return;
+    }
+    double a = floor(c) - half;
+    if (!(a > 0)) a = 0; /* NaN too */
+    if (a > size - len) a = size - len;
+    *lo = (uint32_t)a, *hi = (uint32_t)a + 2 * half;
 }
 
 void bt_track_window(const bt_tracker *t, bt_window *w) {
@@ -54,11 +62,8 @@ void bt_track_window(const bt_tracker *t, bt_window *w) {
         w->target = -1;
         return;
     }
-    const double h = t->cfg.roi_half;
-    w->x0 = clampu(floor(r->x - h), t->cfg.width - 1);
-    w->y0 = clampu(floor(r->y - h), t->cfg.height - 1);
-    w->x1 = clampu(ceil(r->x + h), t->cfg.width - 1);
-    w->y1 = clampu(ceil(r->y + h), t->cfg.height - 1);
+    span(r->x, t->cfg.roi_half, t->cfg.width, &w->x0, &w->x1);
+    span(r->y, t->cfg.roi_half, t->cfg.height, &w->y0, &w->y1);
     w->target = t->next;
 }
 
