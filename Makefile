@@ -13,7 +13,7 @@ JOBS ?= 2
 .PHONY: setup demo test lint clean campaign bench help synth regs firmware sdcard bitstream linux
 
 help:
-	@echo "make demo   - run the main job (LED scene through the BLOB pipeline)"
+	@echo "make demo   - the whole system without a board: robots, camera, IP netlist, firmware, CAN (build/demo/report.html)"
 	@echo "make test   - run the whole test suite"
 	@echo "make firmware - the ZedBoard and QEMU ELFs (build/firmware/), with their section sizes"
 	@echo "make sdcard - build/sdcard/zedboard.img (+ .bmap): U-Boot SPL, U-Boot, boot script, firmware (docs/flashing.md)"
@@ -29,7 +29,7 @@ $(STAMP): host/pyproject.toml scripts/setup.sh Makefile
 setup: $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/blobtrack demo --frames 60
+	$(VENV)/bin/blobtrack demo --html
 
 test: lint
 	$(PY) -m pytest -n $(JOBS) --dist load $(PYTEST_ARGS) tests

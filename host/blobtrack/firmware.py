@@ -129,9 +129,12 @@ def free_port() -> int:
 
 
 @contextmanager
-def qemu(elf: Path | None, replay: Path | None = None, icount: bool = True, extra: list[str] | None = None):
+def qemu(elf: Path | None, replay: Path | None = None, icount: bool = True, extra: list[str] | None = None,
+         connect: bool = True):
     """QEMU's xilinx-zynq-a9 running the ELF (or, with elf None, what `extra` loads), UART1 on a TCP
-    server socket; yields a pyserial port (`socket://`), exactly as a terminal talks to the board."""
+    server socket; yields a pyserial port (`socket://`), exactly as a terminal talks to the board.
+    connect=False yields the port's URL instead, for a tool to connect (QEMU starts the guest when
+    the first client connects and takes a new client after one closes)."""
     import serial
 
     if shutil.which("qemu-system-arm") is None:
@@ -147,6 +150,16 @@ def qemu(elf: Path | None, replay: Path | None = None, icount: bool = True, extr
         cmd += ["-device", f"loader,file={replay},addr=0x{REPLAY_ADDR:08X},force-raw=on"]
     proc = subprocess.Popen([*cmd, *(extra or [])], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
+        if not connect:
+            for _ in range(200):  # listening?
+                with socket.socket() as probe:
+                    if probe.connect_ex(("127.0.0.1", port)) == 0:
+                        break
+                if proc.poll() is not None:
+                    raise SimulationError("qemu exited: " + proc.stdout.read().decode(errors="replace"))
+                time.sleep(0.05)
+            yield f"socket://127.0.0.1:{port}"
+            return
         ser = None
         for _ in range(200):
             try:

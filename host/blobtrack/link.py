@@ -131,6 +131,26 @@ class Console:
             except serial.SerialException as exc:
                 raise LinkError(Exit.PORT, f"serial port: {exc}") from None
 
+    def sync(self) -> None:
+        """Empty lines until one is answered OK (a device still booting drops what it gets before its
+        UART is ready); LinkError(TIMEOUT) when none is within the timeout."""
+        deadline = time.monotonic() + self.timeout
+        while time.monotonic() < deadline:
+            self.ser.write(b"\n")
+            for text in self.lines(min(0.5, max(0.0, deadline - time.monotonic()))):
+                if re.match(r"[A-Z] ", text):
+                    self.stream.append(text)
+                elif text == "OK":
+                    self.lines_after_sync()
+                    return
+        raise LinkError(Exit.TIMEOUT, f"no answer on the console within {self.timeout} s")
+
+    def lines_after_sync(self) -> None:
+        """Answers to the other empty lines of a sync still on their way: read them off."""
+        for text in self.lines(0.1):
+            if re.match(r"[A-Z] ", text):
+                self.stream.append(text)
+
     def command(self, line: str) -> list[str]:
         """The reply's lines before OK; LinkError(REFUSED) for ERR, (TIMEOUT) for no answer."""
         self.ser.write(line.encode("ascii") + b"\n")

@@ -21,7 +21,7 @@ def param_numbers(db) -> dict[str, int]:
 class UartTarget:
     def __init__(self, url: str, timeout: float) -> None:
         self.con = Console(url, timeout=timeout)
-        self.con.command("")  # resynchronise: an empty line answers OK
+        self.con.sync()  # an empty line answers OK
 
     def get(self, name: str | None = None) -> dict[str, list[str]]:
         lines = self.con.command("get" if name is None else f"get {name}")

@@ -160,7 +160,8 @@ class PoseStats:
 
 
 def _sources(uart, can_if, channel, bitrate, udp, timeout, record, db):
-    """(ident, data, time) of every frame from the chosen source; UART: its pose lines as poses."""
+    """(ident, data, time) of every frame from the chosen source; UART: its pose lines (P) as poses, its
+    frame lines (F) as "frame" (the QEMU build's C lines, its CAN frames, repeat the P lines' poses)."""
     if udp:
         host, _, port = udp.rpartition(":")
         try:
@@ -181,6 +182,7 @@ def _sources(uart, can_if, channel, bitrate, udp, timeout, record, db):
             yield int.from_bytes(b[:4], "little"), bytes(b[5:5 + b[4]]), time.time()
     elif uart:
         con = Console(uart, timeout=timeout)
+        con.sync()
         con.command("stream poses on")
         con.command("stream frames on")
         for line in con.lines(0):
@@ -190,11 +192,6 @@ def _sources(uart, can_if, channel, bitrate, udp, timeout, record, db):
                     st = int(w[6])
                     yield Pose(int(w[1]), float(w[2]), float(w[3]), float(w[4]), int(w[5]), bool(st & 1),
                                bool(st & 2), bool(st & 4), time.time())
-                except ValueError:
-                    click.echo(f"listen: ignored a garbled line {line!r}", err=True)
-            elif len(w) == 4 and w[0] == "C":  # the QEMU build's CAN frames as console lines
-                try:
-                    yield int(w[1], 16), bytes.fromhex(w[3]), time.time()
                 except ValueError:
                     click.echo(f"listen: ignored a garbled line {line!r}", err=True)
             elif w and w[0] == "F":
