@@ -107,7 +107,9 @@ class Exposure:
 
 @dataclass
 class Twin:
-    """A running twin process; feed frames and console lines, collect what the application sends."""
+    """A running twin process; feed frames and console lines, collect what the application sends.
+    With serve=PATH it runs no application and is the device of libblobuio's simulation backend
+    (blobtrackd --sim PATH, blobtrack.uio.Uio.sim(PATH))."""
 
     size: TwinSize = TwinSize()
     camera: CameraTiming = CameraTiming()
@@ -115,11 +117,12 @@ class Twin:
     console: list[str] = field(default_factory=list)
     clocks: int = 0
     bus_errors: int = 0
+    serve: Path | None = None   # run no application: be the UIO device of a client on this Unix socket
 
     def __post_init__(self) -> None:
         self._dir = tempfile.TemporaryDirectory(dir=build_dir())
-        self._proc = subprocess.Popen([str(build(self.size))], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                      text=True, bufsize=1)
+        args = [str(build(self.size))] + (["--serve", str(self.serve)] if self.serve else [])
+        self._proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
         self._window: list[str] = []
         self._collect()
         c = self.camera

@@ -2,7 +2,7 @@
 """`import blobtrack.uio`: the blobtrack IP through Linux UIO (libblobuio, built for this machine and
 loaded with cffi). On the board: `Uio("blobtrack")`; in tests: `Uio("blobtrack", root=FAKE_ROOT)`.
 
-    with Uio("blobtrack") as dev:
+    with Uio("blobtrack") as dev:       # or Uio(sim=PATH): the digital twin (Twin(serve=PATH))
         dev.write("threshold", 100)
         dev.wait(1000)                  # an interrupt (raises UioError on a timeout)
         for kind, words in dev.items():  # regions and frame records, in order
@@ -26,11 +26,12 @@ HDRS = [ROOT / "linux_driver/lib/include/blobuio.h", ROOT / "ps_baremetal/includ
 INCLUDES = ["ps_baremetal/include", "ps_baremetal/lib/include", "ps_baremetal/app/include", "linux_driver/lib/include"]
 _CDEF = """
 typedef struct {
-    int fd, ctl_fd; volatile uint32_t *regs; size_t map_size; uint32_t number, last_count, events, missed, version;
+    int fd, ctl_fd, reg_fd; volatile uint32_t *regs; size_t map_size; uint32_t number, last_count, events, missed, version;
     int errno_value;
 } bt_uio;
 const char *bt_uio_strerror(int s);
 int bt_uio_open(bt_uio *u, const char *name, const char *root);
+int bt_uio_open_sim(bt_uio *u, const char *socket_path);
 void bt_uio_close(bt_uio *u);
 int bt_uio_wait(bt_uio *u, int timeout_ms);
 int bt_uio_irq_enable(bt_uio *u);
@@ -58,10 +59,16 @@ def _lib():
 class Uio:
     """One opened blobtrack device (the library's bt_uio)."""
 
-    def __init__(self, name: str = "blobtrack", root: str | Path | None = None) -> None:
+    def __init__(self, name: str = "blobtrack", root: str | Path | None = None, sim: str | Path | None = None) -> None:
+        """name (and root) open a UIO device; sim opens the digital twin's socket instead
+        (blobtrack.twin.Twin(serve=PATH)): every register access is a bus transaction on the
+        Verilator model of the synthesized IP."""
         self.ffi, self.lib = _lib()
         self.u = self.ffi.new("bt_uio *")
-        rc = self.lib.bt_uio_open(self.u, name.encode(), self.ffi.NULL if root is None else str(root).encode())
+        if sim is not None:
+            rc = self.lib.bt_uio_open_sim(self.u, str(sim).encode())
+        else:
+            rc = self.lib.bt_uio_open(self.u, name.encode(), self.ffi.NULL if root is None else str(root).encode())
         if rc:
             raise UioError(rc, self.ffi.string(self.lib.bt_uio_strerror(rc)).decode())
 

@@ -205,10 +205,11 @@ static int apply_config_file(bt_app *app, const char *path) {
 }
 
 static void usage(void) {
-    puts("usage: blobtrackd [--device NAME] [--uio-root DIR] [--can IFACE] [--udp HOST:PORT]\n"
+    puts("usage: blobtrackd [--device NAME] [--uio-root DIR | --sim SOCKET] [--can IFACE] [--udp HOST:PORT]\n"
          "                  [--console PATH] [--config FILE]\n"
          "  --device NAME    UIO name of the IP (default blobtrack: the overlay's node name)\n"
          "  --uio-root DIR   a fake sysfs/dev tree (tests)\n"
+         "  --sim SOCKET     the digital twin as the device (bt_twin --serve SOCKET: the IP's netlist)\n"
          "  --can IFACE      publish poses and take commands on this SocketCAN interface (e.g. can0)\n"
          "  --udp HOST:PORT  also publish every CAN frame as a 13-byte UDP datagram\n"
          "  --console PATH   Unix socket for the console protocol (default /run/blobtrackd.sock)\n"
@@ -217,7 +218,7 @@ static void usage(void) {
 }
 
 int main(int argc, char **argv) {
-    const char *device = "blobtrack", *root = NULL, *can = NULL, *udp = NULL, *config = NULL;
+    const char *device = "blobtrack", *root = NULL, *can = NULL, *udp = NULL, *config = NULL, *sim = NULL;
     static daemon_t d = {.can_fd = -1, .udp_fd = -1, .listen_fd = -1, .client_fd = -1,
                          .console_path = "/run/blobtrackd.sock"};
     D = &d;
@@ -233,6 +234,7 @@ int main(int argc, char **argv) {
         }
         if (!strcmp(a, "--device")) device = v;
         else if (!strcmp(a, "--uio-root")) root = v;
+        else if (!strcmp(a, "--sim")) sim = v;
         else if (!strcmp(a, "--can")) can = v;
         else if (!strcmp(a, "--udp")) udp = v;
         else if (!strcmp(a, "--console")) d.console_path = v;
@@ -243,9 +245,9 @@ int main(int argc, char **argv) {
         }
         i++;
     }
-    const bt_uio_status us = bt_uio_open(&d.uio, device, root ? root : "");
+    const bt_uio_status us = sim ? bt_uio_open_sim(&d.uio, sim) : bt_uio_open(&d.uio, device, root ? root : "");
     if (us != BT_UIO_OK) {
-        logf_("%s: %s", device, bt_uio_strerror(us));
+        logf_("%s: %s", sim ? sim : device, bt_uio_strerror(us));
         return 1;
     }
     if (can && (d.can_fd = open_can(can)) < 0) {

@@ -18,8 +18,22 @@
 //   uart TEXT                  a console line into the application's UART
 //   can ID HEXDATA             a CAN frame into the application
 //   quit
+// With --serve PATH the twin runs no application of its own: it is a UIO device for libblobuio's
+// simulation backend (bt_uio_open_sim) on the Unix socket PATH. A client makes two connections:
+// the first carries register accesses (9-byte requests 'R'|'W', offset u32, value u32, each
+// answered with a u32), the second behaves as /dev/uioN: it delivers a 4-byte event count when
+// the IP's irq_region line is high and the interrupt enabled (then disabled, as uio_pdrv_genirq
+// does), and a 4-byte 1 written to it re-enables it. After an event the twin's clock stops until
+// the client re-enables (its handler's register accesses clock the model), so a daemon on the
+// socket sees exactly what the built-in application sees. Unanswered for 10 s: the clock goes on
+// and "U twin: ..." says so.
 // Output lines: "C id dlc data" (CAN frames the application sends), "U text" (its console
 // output), "D clocks" (the command is done).
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +44,9 @@
 #include <vector>
 
 #include "Vbt_twin.h"
+extern "C" {
+#include "bt_regs.h"
+}
 #include "verilated.h"
 
 extern "C" {
@@ -171,7 +188,82 @@ bt_platform kPlatform = {nullptr, p_ip_read, p_ip_write, p_can_send, p_can_recv,
                          p_uart_read, p_uart_write, p_time_ns, nullptr, p_camera_window};
 
 // the interrupt: served between clocks while the line is high (the handler's bus accesses clock the model)
+// --serve: the UIO device on a Unix socket
+struct Server {
+    int listen_fd = -1, reg_fd = -1, evt_fd = -1;
+    bool enabled = true;
+    uint32_t count = 0;
+} S;
+
+bool read_all(int fd, void *buf, size_t n) {
+    auto *p = static_cast<uint8_t *>(buf);
+    while (n) {
+        const ssize_t r = read(fd, p, n);
+        if (r <= 0) return false;
+        p += r, n -= (size_t)r;
+    }
+    return true;
+}
+
+void drop_client() {
+    if (S.reg_fd >= 0) close(S.reg_fd);
+    if (S.evt_fd >= 0) close(S.evt_fd);
+    S.reg_fd = S.evt_fd = -1;
+    S.enabled = true;
+}
+
+// one register request (the socket is readable)
+void serve_register() {
+    uint8_t q[9];
+    if (!read_all(S.reg_fd, q, sizeof q)) return drop_client();
+    uint32_t off, v, out = 0;
+    std::memcpy(&off, q + 1, 4), std::memcpy(&v, q + 5, 4);
+    if (q[0] == 'R') out = axi_read(off);
+    else if (q[0] == 'W') axi_write(off, v);
+    if (write(S.reg_fd, &out, 4) != 4) drop_client();
+}
+
+// an event socket message: a 4-byte 1 re-enables
+void serve_event() {
+    uint32_t v;
+    if (!read_all(S.evt_fd, &v, 4)) return drop_client();
+    if (v == 1) S.enabled = true;
+}
+
+void accept_client() {
+    const int c = accept(S.listen_fd, nullptr, nullptr);
+    if (c < 0) return;
+    if (S.reg_fd < 0) S.reg_fd = c;
+    else if (S.evt_fd < 0) S.evt_fd = c, S.enabled = true;
+    else close(c);  // one client (two connections) at a time
+}
+
+// after an event: serve the client until it re-enables the interrupt (at most 10 s of wall time)
+void wait_for_enable() {
+    for (int waited_ms = 0; S.evt_fd >= 0 && !S.enabled;) {
+        pollfd p[3] = {{S.listen_fd, POLLIN, 0}, {S.reg_fd, POLLIN, 0}, {S.evt_fd, POLLIN, 0}};
+        const int r = poll(p, 3, 100);
+        if (r == 0 && (waited_ms += 100) >= 10000) {
+            std::printf("U twin: the client did not re-enable the interrupt within 10 s\n");
+            return;
+        }
+        if (r <= 0) continue;
+        if (p[0].revents & POLLIN) accept_client();
+        if (S.reg_fd >= 0 && (p[1].revents & (POLLIN | POLLHUP))) serve_register();
+        if (S.evt_fd >= 0 && (p[2].revents & (POLLIN | POLLHUP))) serve_event();
+    }
+}
+
 void serve() {
+    if (S.listen_fd >= 0) {  // the device of a client: an event, then the clock waits for its handler
+        if (S.evt_fd >= 0 && S.enabled && T->m->irq_region) {
+            S.enabled = false;
+            S.count++;
+            if (write(S.evt_fd, &S.count, 4) != 4) return drop_client();
+            wait_for_enable();
+        }
+        return;
+    }
     if (T->ready && !T->in_irq && T->m->irq_region) {
         T->in_irq = true;
         bt_app_on_ip_irq(&T->app, 0);
@@ -224,23 +316,52 @@ bool queue_frame(const char *path, std::string &err) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char **argv) {
     T = new Twin();
+    if (argc == 3 && !std::strcmp(argv[1], "--serve")) {
+        sockaddr_un a{};
+        a.sun_family = AF_UNIX;
+        std::snprintf(a.sun_path, sizeof a.sun_path, "%s", argv[2]);
+        unlink(argv[2]);
+        S.listen_fd = socket(AF_UNIX, SOCK_STREAM, 0);
+        if (S.listen_fd < 0 || bind(S.listen_fd, (sockaddr *)&a, sizeof a) != 0 || listen(S.listen_fd, 2) != 0) {
+            std::printf("U twin: cannot serve on %s\n", argv[2]);
+            return 1;
+        }
+    }
     Vbt_twin *m = T->m.get();
     m->s_axi_aresetn = 0;
     m->cam_lost = 0;
     for (int i = 0; i < 10; i++) tick();
     m->s_axi_aresetn = 1;
     for (int i = 0; i < 10; i++) tick();
-    const bt_app_status st = bt_app_init(&T->app, &kPlatform, 0, 0);
-    T->ready = st == BT_APP_OK;
+    bt_app_status st = BT_APP_OK;
+    if (S.listen_fd < 0) {
+        st = bt_app_init(&T->app, &kPlatform, 0, 0);
+        T->ready = st == BT_APP_OK;
+    } else {  // no application: the sensor is the IP's size
+        const uint32_t size = axi_read(BT_REGS_SIZE_ADDR);
+        T->app.ip_width = (size & BT_REGS_SIZE_MAX_WIDTH_MASK) >> BT_REGS_SIZE_MAX_WIDTH_SHIFT;
+        T->app.ip_height = (size & BT_REGS_SIZE_MAX_HEIGHT_MASK) >> BT_REGS_SIZE_MAX_HEIGHT_SHIFT;
+    }
     T->sensor_w = T->app.ip_width, T->sensor_h = T->app.ip_height;
     T->want[2] = T->latched[2] = T->sensor_w - 1, T->want[3] = T->latched[3] = T->sensor_h - 1;
-    if (!T->ready) std::printf("U twin: the application did not find the IP (%d)\n", (int)st);
+    if (!T->ready && S.listen_fd < 0) std::printf("U twin: the application did not find the IP (%d)\n", (int)st);
     std::printf("D %" PRIu64 "\n", T->clocks);
     std::fflush(stdout);
     char line[4096];
-    while (std::fgets(line, sizeof line, stdin)) {
+    for (;;) {
+        if (S.listen_fd >= 0) {  // between commands: serve the client until a command comes
+            for (;;) {
+                pollfd p[4] = {{0, POLLIN, 0}, {S.listen_fd, POLLIN, 0}, {S.reg_fd, POLLIN, 0}, {S.evt_fd, POLLIN, 0}};
+                if (poll(p, 4, -1) < 0) break;
+                if (p[1].revents & POLLIN) accept_client();
+                if (S.reg_fd >= 0 && (p[2].revents & (POLLIN | POLLHUP))) serve_register();
+                if (S.evt_fd >= 0 && (p[3].revents & (POLLIN | POLLHUP))) serve_event();
+                if (p[0].revents & (POLLIN | POLLHUP)) break;
+            }
+        }
+        if (!std::fgets(line, sizeof line, stdin)) break;
         line[strcspn(line, "\n")] = 0;
         char path[3000];
         unsigned long long n = 0;
@@ -268,6 +389,8 @@ int main() {
             }
         } else if (std::sscanf(line, "run %llu", &n) == 1) {
             run(n);
+        } else if (!T->ready && (!std::strncmp(line, "uart ", 5) || !std::strncmp(line, "can ", 4))) {
+            std::printf("U twin: no application in --serve mode\n");
         } else if (!std::strncmp(line, "uart ", 5)) {
             for (const char *p = line + 5; *p; p++) T->uart_in.push_back((uint8_t)*p);
             T->uart_in.push_back('\n');
@@ -289,7 +412,7 @@ int main() {
         } else {
             std::printf("U twin: unknown command %s\n", line);
         }
-        bt_app_poll(&T->app);
+        if (T->ready) bt_app_poll(&T->app);
         std::printf("D %" PRIu64 " %d\n", T->clocks, T->bus_errors);
         std::fflush(stdout);
     }

@@ -32,6 +32,7 @@ typedef enum {
 typedef struct {
     int fd;                   /* the device: events (read, poll) and, on a real system, the map */
     int ctl_fd;               /* where interrupt re-enables are written (fd itself on a real system) */
+    int reg_fd;               /* the simulation backend's register connection (-1: the mapped window) */
     volatile uint32_t *regs;
     size_t map_size;
     uint32_t number;          /* N of /dev/uioN */
@@ -47,6 +48,11 @@ const char *bt_uio_strerror(bt_uio_status s);
  * is dev/uioN.map0 (a regular file) and re-enables are appended to dev/uioN.irqcontrol, because one
  * file cannot be both a mappable window and an event source outside the kernel. */
 bt_uio_status bt_uio_open(bt_uio *u, const char *name, const char *root);
+/* The simulation backend: the digital twin as the device (pl/verilator/bt_twin.cpp --serve PATH),
+ * on the Unix socket PATH. Register accesses are AXI4-Lite transactions on the Verilator model of
+ * the synthesized IP, the event connection behaves as /dev/uioN (poll, 4-byte read of the count,
+ * 4-byte 1 to re-enable), so the application and blobtrackd run on it unchanged. */
+bt_uio_status bt_uio_open_sim(bt_uio *u, const char *socket_path);
 void bt_uio_close(bt_uio *u);
 /* wait for an interrupt; BT_UIO_OK after one (u->events, u->missed updated), BT_UIO_TIMEOUT */
 bt_uio_status bt_uio_wait(bt_uio *u, int timeout_ms);

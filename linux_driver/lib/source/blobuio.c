@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include "bt_regs.h"
@@ -50,9 +52,43 @@ static bt_uio_status fail(bt_uio *u, bt_uio_status s) {
     return s;
 }
 
+static int connect_unix(const char *path) {
+    struct sockaddr_un a;
+    memset(&a, 0, sizeof a);
+    a.sun_family = AF_UNIX;
+    if (strlen(path) >= sizeof a.sun_path) return errno = ENAMETOOLONG, -1;
+    memcpy(a.sun_path, path, strlen(path) + 1);
+    const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) return -1;
+    if (connect(fd, (const struct sockaddr *)&a, sizeof a) != 0) {
+        const int e = errno;
+        close(fd);
+        return errno = e, -1;
+    }
+    return fd;
+}
+
+static bt_uio_status check_ip(bt_uio *u) {
+    if (bt_uio_read(u, BT_REGS_ID_ADDR) != (uint32_t)BT_REGS_IP_ID) return fail(u, BT_UIO_ID);
+    u->version = bt_uio_read(u, BT_REGS_VERSION_ADDR);
+    if ((u->version & BT_REGS_VERSION_MAJOR_MASK) >> BT_REGS_VERSION_MAJOR_SHIFT != 0) return fail(u, BT_UIO_VERSION);
+    return BT_UIO_OK;
+}
+
+bt_uio_status bt_uio_open_sim(bt_uio *u, const char *socket_path) {
+    memset(u, 0, sizeof *u);
+    u->fd = u->ctl_fd = u->reg_fd = -1;
+    u->reg_fd = connect_unix(socket_path); /* first the registers, then the events: the twin's order */
+    if (u->reg_fd < 0) return fail(u, errno == EACCES ? BT_UIO_PERMISSION : BT_UIO_NO_DEVICE);
+    u->fd = u->ctl_fd = connect_unix(socket_path);
+    if (u->fd < 0) return fail(u, BT_UIO_NO_DEVICE);
+    u->map_size = 4u * BT_REGS_NUM_REGS;
+    return check_ip(u);
+}
+
 bt_uio_status bt_uio_open(bt_uio *u, const char *name, const char *root) {
     memset(u, 0, sizeof *u);
-    u->fd = u->ctl_fd = -1;
+    u->fd = u->ctl_fd = u->reg_fd = -1;
     if (!root) root = getenv("BT_UIO_ROOT");
     if (!root) root = "";
     const int fake = root[0] != 0;
@@ -101,18 +137,16 @@ bt_uio_status bt_uio_open(bt_uio *u, const char *name, const char *root) {
     if (fake) close(map_fd);
     if (m == MAP_FAILED) return fail(u, BT_UIO_MMAP);
     u->regs = m;
-    if (bt_uio_read(u, BT_REGS_ID_ADDR) != (uint32_t)BT_REGS_IP_ID) return fail(u, BT_UIO_ID);
-    u->version = bt_uio_read(u, BT_REGS_VERSION_ADDR);
-    if ((u->version & BT_REGS_VERSION_MAJOR_MASK) >> BT_REGS_VERSION_MAJOR_SHIFT != 0) return fail(u, BT_UIO_VERSION);
-    return BT_UIO_OK;
+    return check_ip(u);
 }
 
 void bt_uio_close(bt_uio *u) {
     if (u->regs) munmap((void *)u->regs, u->map_size);
     if (u->ctl_fd >= 0 && u->ctl_fd != u->fd) close(u->ctl_fd);
     if (u->fd >= 0) close(u->fd);
+    if (u->reg_fd >= 0) close(u->reg_fd);
     u->regs = NULL;
-    u->fd = u->ctl_fd = -1;
+    u->fd = u->ctl_fd = u->reg_fd = -1;
 }
 
 bt_uio_status bt_uio_wait(bt_uio *u, int timeout_ms) {
@@ -143,10 +177,39 @@ bt_uio_status bt_uio_irq_enable(bt_uio *u) {
     return BT_UIO_OK;
 }
 
-uint32_t bt_uio_read(bt_uio *u, uint32_t offset) { return offset < u->map_size ? u->regs[offset / 4] : 0; }
+/* the simulation backend: a 9-byte request ('R' or 'W', offset, value), a 4-byte answer */
+static uint32_t sim_access(bt_uio *u, char op, uint32_t offset, uint32_t value) {
+    uint8_t q[9] = {(uint8_t)op};
+    memcpy(q + 1, &offset, 4);
+    memcpy(q + 5, &value, 4);
+    uint32_t out = 0;
+    size_t got = 0;
+    if (write(u->reg_fd, q, sizeof q) != (ssize_t)sizeof q) {
+        u->errno_value = errno;
+        return 0;
+    }
+    while (got < sizeof out) {
+        const ssize_t r = read(u->reg_fd, (uint8_t *)&out + got, sizeof out - got);
+        if (r <= 0) {
+            u->errno_value = r < 0 ? errno : EPIPE;
+            return 0;
+        }
+        got += (size_t)r;
+    }
+    return out;
+}
+
+uint32_t bt_uio_read(bt_uio *u, uint32_t offset) {
+    if (offset >= u->map_size) return 0;
+    return u->reg_fd >= 0 ? sim_access(u, 'R', offset, 0) : u->regs[offset / 4];
+}
 
 void bt_uio_write(bt_uio *u, uint32_t offset, uint32_t value) {
-    if (offset < u->map_size) u->regs[offset / 4] = value;
+    if (offset >= u->map_size) return;
+    if (u->reg_fd >= 0)
+        (void)sim_access(u, 'W', offset, value);
+    else
+        u->regs[offset / 4] = value;
 }
 
 static uint32_t p_read(void *ctx, uint32_t off) { return bt_uio_read(ctx, off); }
