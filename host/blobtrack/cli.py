@@ -169,8 +169,10 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @click.option("--seed", type=int, default=0, show_default=True)
 @click.option("--sensor", type=click.Choice(["752x480", "2592x1944"]), default="752x480", show_default=True,
               help="The thesis' robot camera (6 um pixels) or its 5-Mpixel camera (2.2 um).")
-@click.option("--k", "k", type=click.FloatRange(-1e-6, 1e-6), default=1e-7, show_default=True,
-              help="Barrel distortion k of the lens (1/px^2, eq. 5.6); the firmware is configured with it.")
+@click.option("--k", "k", type=click.FloatRange(-1e-6, 1e-6), default=None,
+              help="Barrel distortion k of the lens (1/px^2, eq. 5.6); the firmware is configured with it. "
+                   "Default: 1e-7 at 752x480, scaled with the sensor's half diagonal squared (the corners move "
+                   "by 2 %% on any sensor).")
 @click.option("--exposure", type=click.FloatRange(1, 10000), default=20.0, show_default=True, help="Exposure, us.")
 @click.option("--noise", type=click.FloatRange(0, 50), default=2.0, show_default=True, help="Read noise, DN.")
 @click.option("--hblank", type=click.IntRange(0, 100000), default=8, show_default=True, help="Line blanking, clocks.")
@@ -206,6 +208,10 @@ def demo(frames, robots, scene, seed, sensor, k, exposure, noise, hblank, vblank
         from .twin import CameraTiming
         from .twin_demo import DemoConfig, run_twin_demo
 
+        if k is None:
+            from .twin_demo import default_k
+
+            k = default_k(sensor)
         cfg = DemoConfig(frames=frames, robots=robots, scene=scene, seed=seed, sensor=sensor, k=k,
                          exposure_us=exposure, read_noise=noise,
                          camera=CameraTiming(hblank, vblank, pixel_rate, not no_readout_window),

@@ -48,6 +48,7 @@ const char *bt_param_name(int p);
 
 typedef struct { double cx, cy, k, pitch_um; } bt_optics;
 void bt_optics_undistort(const bt_optics *o, double xd, double yd, double *xu, double *yu);
+int bt_optics_distort(const bt_optics *o, double xu, double yu, double *xd, double *yd);
 double bt_optics_um(const bt_optics *o, double px);
 
 typedef struct { uint32_t id; uint8_t dlc; uint8_t data[8]; } bt_can_frame;

@@ -4,6 +4,7 @@ run it in QEMU with UART1 on a TCP socket, and compute what it must answer with 
 built for the host (docs/firmware.md)."""
 from __future__ import annotations
 
+import math
 import shutil
 import socket
 import struct
@@ -100,9 +101,10 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
     poses, sent = [], [0] * 16
     for f, regions in enumerate(regions_per_frame):
         lib.bt_track_window(t, win)
-        if windows is not None:
-            windows.append((win.x0, win.y0, win.x1, win.y1))
-        ox, oy = (win.x0, win.y0) if readout else (0, 0)
+        sx0, sy0 = _sensor_origin(lib, optics, win, width, height)
+        if windows is not None:  # where the window lies on the sensor (the lens moves it)
+            windows.append((sx0, sy0, sx0 + win.x1 - win.x0, sy0 + win.y1 - win.y0))
+        ox, oy = (sx0, sy0) if readout else (0, 0)
         pts = []
         for r in regions[:64]:
             d = clib.derive(r)
@@ -120,6 +122,20 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
                           "initialising": int(bool(p.status & 2))})
             sent[p.robot] += 1
     return poses
+
+
+def _sensor_origin(lib, optics, win, width: int, height: int) -> tuple[int, int]:
+    """The application's rule (bt_app.c write_window): a fast-tracking window's centre moved by the
+    lens (bt_optics_distort), its size kept, inside the image."""
+    if win.target < 0 or optics.k == 0:
+        return win.x0, win.y0
+    ffi = clib.ffi_lib()[0]
+    xd, yd = ffi.new("double *"), ffi.new("double *")
+    lib.bt_optics_distort(optics, (win.x0 + win.x1) / 2, (win.y0 + win.y1) / 2, xd, yd)
+
+    def start(c: float, length: int, size: int) -> int:
+        return int(min(max(0.0, math.floor(c - (length - 1) / 2 + 0.5)), size - length))
+    return start(xd[0], win.x1 - win.x0 + 1, width), start(yd[0], win.y1 - win.y0 + 1, height)
 
 
 def free_port() -> int:

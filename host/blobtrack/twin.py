@@ -32,9 +32,10 @@ class TwinSize:
     height: int = 480
 
     @property
-    def generics(self) -> dict[str, int]:
+    def generics(self) -> dict[str, int | str]:
         return {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
-                "JQ_DEPTH_G": max(self.width // 8, 32), "FIFO_DEPTH_G": 64}
+                "JQ_DEPTH_G": max(self.width // 8, 32), "FIFO_DEPTH_G": 64,
+                "MONITOR_G": "true"}  # the core's simulation-only checks as logic: the twin stops on a hazard
 
 
 def build(size: TwinSize = TwinSize()) -> Path:
@@ -145,7 +146,8 @@ class Twin:
             elif line.startswith("U "):
                 self.console.append(line[2:])
                 out.append(line[2:])
-        raise SimulationError(f"the twin stopped (exit {self._proc.wait()})")
+        last = next((ln for ln in reversed(out) if ln.startswith("twin: ")), "")
+        raise SimulationError(f"the twin stopped (exit {self._proc.wait()}) {last}".strip())
 
     def _cmd(self, line: str) -> list[str]:
         self._proc.stdin.write(line + "\n")

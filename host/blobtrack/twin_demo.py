@@ -32,6 +32,12 @@ SENSORS = {"752x480": (752, 480, 6.0), "2592x1944": (2592, 1944, 2.2)}  # the th
 SCENES = ("mixed", "circles", "square", "lines", "random", "crossing")
 
 
+def default_k(sensor: str) -> float:
+    """1e-7 px^-2 at 752x480 (the corners move by 2 %), the same relative distortion on any sensor."""
+    w, h, _ = SENSORS[sensor]
+    return 1e-7 * (math.hypot(376, 240) / math.hypot(w / 2, h / 2)) ** 2
+
+
 @dataclass
 class DemoConfig:
     frames: int = 1500

@@ -108,6 +108,13 @@ void tick() {
     m->s_axi_aclk = 1;
     m->eval();
     T->clocks++;
+    if (m->mon_hazard) {  // the core's checks (MONITOR_G): stop as the GHDL simulation stops
+        std::printf("U twin: hazard failure at clock %" PRIu64 " (mon_hazard 0x%x: bit 0 feature RAM, 1 disjoint-set"
+                    " RAM, 2 merge timing, 3 label range, 4 a queue that must not fill)\n",
+                    T->clocks, (unsigned)m->mon_hazard);
+        std::fflush(stdout);
+        std::exit(3);
+    }
 }
 
 // one transaction at a time, as the Cortex-A9's GP port issues the application's accesses

@@ -2,6 +2,8 @@
 // bt_vsim: Verilator model of the synthesized bt_core with a virtual camera.
 #include "bt_vsim.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -43,6 +45,12 @@ static void apply_config(bt_vsim *s) {
     s->m->Cfg_RoiY1 = s->cfg.roi_y1;
 }
 
+// bt_core's Mon_Hazard bits (MONITOR_G): the checks GHDL runs as assertions
+static const char *const kHazards[5] = {"feature-RAM ports collided", "disjoint-set RAM ports collided",
+                                        "merge command in the clock of a MERGE's write",
+                                        "merge command with a label above LABELS_G",
+                                        "a queue sized never to fill has filled"};
+
 // One clock: outputs are sampled after the rising edge, inputs set before it.
 static void tick(bt_vsim *s) {
     Vbt_core *m = s->m.get();
@@ -52,6 +60,13 @@ static void tick(bt_vsim *s) {
     m->Clk = 1;
     m->eval();
     s->cycle++;
+    if (m->Mon_Hazard) {  // stop as the GHDL simulation stops on its assertion
+        for (int i = 0; i < 5; i++)
+            if (m->Mon_Hazard >> i & 1)
+                std::fprintf(stderr, "bt_vsim: hazard failure at clock %llu: %s\n", (unsigned long long)s->cycle,
+                             kHazards[i]);
+        std::exit(3);
+    }
     if (m->Out_Valid || m->Out_Dropped) {
         bt_vsim_region r{};
         r.frame = s->done;

@@ -113,10 +113,12 @@ def test_timing_stream_counts_the_handler_per_frame(elfs):
     """The instruction benchmark's source: T lines (not timed here; `blobtrack bench` prints the numbers)."""
     samples = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
     # -icount makes guest time count instructions, read through the 100 MHz global timer (10 a tick);
-    # two runs still differ by a few ticks (seen: up to 60 instructions of 12,000), so: within 2 %
+    # two runs still differ by a few ticks (console input arrives at host-dependent instants: seen up
+    # to 60 instructions of 12,000 on an idle machine, 250 (2.1 %) with three simulations beside it),
+    # so: within 5 %
     again = firmware.isr_timing(3, frames=8, elf=elfs["qemu"])
     a, b = [s["instructions"] for s in samples], [s["instructions"] for s in again]
-    assert all(abs(x - y) <= 0.02 * x for x, y in zip(a, b)), (a, b)
+    assert all(abs(x - y) <= 0.05 * x for x, y in zip(a, b)), (a, b)
     assert [s["frame"] for s in samples] == list(range(8))
     assert samples[0]["poses"] == 3 and all(s["poses"] == 1 for s in samples[1:])
     assert all(s["regions"] == 6 and s["instructions"] > 0 for s in samples)

@@ -185,9 +185,12 @@ INT_PARAMS = {"threshold", "weight", "min_count", "max_count", "roi", "line_widt
 
 
 def param_send(cfg, cmd, param, index, value=0.0):
-    sig = {10: {"cmd": 10, "set_param": param, "set_index": index, "set_value": value},
-           11: {"cmd": 11, "get_param": param, "get_index": index},
-           12: {"cmd": 12, "seti_param": param, "seti_index": index, "seti_value": int(value)}}[cmd]
+    if cmd == 10:
+        sig = {"cmd": 10, "set_param": param, "set_index": index, "set_value": value}
+    elif cmd == 11:
+        sig = {"cmd": 11, "get_param": param, "get_index": index}
+    else:
+        sig = {"cmd": 12, "seti_param": param, "seti_index": index, "seti_value": int(value)}
     payload = DBC.encode_message("COMMAND", sig, strict=False)
     rx = ffi.new("bt_can_frame *", {"id": 0x080, "dlc": len(payload)})
     for i, b in enumerate(payload):

@@ -33,7 +33,8 @@ entity bt_axi_blob is
     FIFO_DEPTH_G : positive := 64;    -- regions
     REC_DEPTH_G  : positive := 16;    -- frame records
     ADDR_W_G     : positive := 32;
-    BASE_ADDR_G  : natural  := 0      -- byte address of register 0 on the bus
+    BASE_ADDR_G  : natural  := 0;     -- byte address of register 0 on the bus
+    MONITOR_G    : boolean  := false  -- simulation builds: the core's checks on mon_hazard
   );
   port (
     s_axi_aclk    : in  std_logic;
@@ -66,7 +67,8 @@ entity bt_axi_blob is
     cam_lost      : in  std_logic_vector(31 downto 0) := (others => '0');  -- words the camera FIFO lost
     test_pattern  : out std_logic;  -- control.test_pattern, for the top's stream selector
     irq_region    : out std_logic;
-    irq_frame     : out std_logic
+    irq_frame     : out std_logic;
+    mon_hazard    : out std_logic_vector(4 downto 0)  -- bt_core's Mon_Hazard (0 unless MONITOR_G)
   );
 end entity;
 
@@ -173,7 +175,8 @@ begin
               Out_Fv => l_fv, Out_Lv => l_lv, Out_Dv => l_dv, Out_Data => l_data, Out_Keep => l_keep);
 
   u_core : entity work.bt_core_top
-    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G)
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
+                 MONITOR_G => MONITOR_G)
     port map (Clk => s_axi_aclk, Rst => core_rst, In_FrameValid => l_fv, In_LineValid => l_lv,
               In_DataValid => l_dv, In_Data => l_data, In_Keep => l_keep, In_Cycle => cycles,
               Cfg_Enable => r_control(BT_CONTROL_ENABLE_LSB_C),
@@ -183,7 +186,7 @@ begin
               Cfg_RoiX0 => unsigned(r_roi0(15 downto 0)), Cfg_RoiY0 => unsigned(r_roi0(31 downto 16)),
               Cfg_RoiX1 => unsigned(r_roi1(15 downto 0)), Cfg_RoiY1 => unsigned(r_roi1(31 downto 16)),
               Out_Valid => o_valid, Out_Dropped => o_dropped, Out_Feat => o_feat, Out_FrameDone => o_done,
-              Out_Status => o_status);
+              Out_Status => o_status, Mon_Hazard => mon_hazard);
 
   -- a region and a frame-done never come in the same clock (bt_merge_features issues one command a clock)
   -- pragma translate_off

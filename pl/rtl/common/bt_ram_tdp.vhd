@@ -7,6 +7,9 @@
 -- A port may not read (or write) the address the other port writes in the same
 -- clock: block RAMs return undefined data there, so the synthesized memory is
 -- declared free of that case (no read-write check) and simulation stops on it.
+-- MONITOR_G (simulation builds of the netlist, e.g. Verilator) adds the same check
+-- as logic: Hazard is high in the clock after such an access. The synthesized
+-- build (MONITOR_G false) has no such logic; Hazard reads 0.
 -- Doc: docs/pl/common.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -15,7 +18,8 @@ use ieee.numeric_std.all;
 entity bt_ram_tdp is
   generic (
     WIDTH_G : positive := 8;
-    DEPTH_G : positive := 16
+    DEPTH_G : positive := 16;
+    MONITOR_G : boolean := false
   );
   port (
     Clk    : in  std_logic;
@@ -26,7 +30,8 @@ entity bt_ram_tdp is
     B_Addr : in  natural range 0 to DEPTH_G - 1;
     B_We   : in  std_logic;
     B_Wr   : in  std_logic_vector(WIDTH_G - 1 downto 0);
-    B_Rd   : out std_logic_vector(WIDTH_G - 1 downto 0)
+    B_Rd   : out std_logic_vector(WIDTH_G - 1 downto 0);
+    Hazard : out std_logic := '0'
   );
 end entity;
 
@@ -51,6 +56,21 @@ begin
       end if;
     end if;
   end process;
+
+  g_monitor : if MONITOR_G generate
+    p_monitor : process (Clk)
+    begin
+      if rising_edge(Clk) then
+        if (A_We = '1' or B_We = '1') and A_Addr = B_Addr then
+          Hazard <= '1';
+        else
+          Hazard <= '0';
+        end if;
+      end if;
+    end process;
+  else generate
+    Hazard <= '0';
+  end generate;
 
   -- pragma translate_off
   p_collision : process (Clk)

@@ -30,7 +30,10 @@ entity bt_core is
     FEAT_COG_G      : boolean := true;   -- sum_x, sum_y
     FEAT_WEIGHTED_G : boolean := true;   -- sum_w, sum_wx, sum_wy
     FEAT_OCTAGON_G  : boolean := true;   -- min/max of x+y and x-y
-    FEAT_MOMENTS_G  : boolean := true    -- sum_xx, sum_yy, sum_xy
+    FEAT_MOMENTS_G  : boolean := true;   -- sum_xx, sum_yy, sum_xy
+    -- simulation builds of the netlist (Verilator): the simulation-only checks as logic on
+    -- Mon_Hazard, which the harness reads every clock; false in the synthesized build
+    MONITOR_G       : boolean := false
   );
   port (
     Clk            : in  std_logic;
@@ -58,7 +61,11 @@ entity bt_core is
     -- observation for testbenches (left open in synthesis)
     Dbg_LL         : out ll_debug_t;
     Dbg_Slot       : out slot_t;          -- first-pass output (labels)
-    Dbg_QueueFull  : out std_logic        -- a queue that must never fill did
+    Dbg_QueueFull  : out std_logic;       -- a queue that must never fill did
+    -- MONITOR_G (else 0): bit 0 feature-RAM port collision, 1 disjoint-set RAM port collision,
+    -- 2 a merge command in the clock of a MERGE's write, 3 a merge command's label above LABELS_G,
+    -- 4 a queue sized never to fill has filled; each in the clock after the event
+    Mon_Hazard     : out std_logic_vector(4 downto 0)
   );
 end entity;
 
@@ -71,6 +78,7 @@ architecture rtl of bt_core is
   constant GMAX_C : positive := (MAX_W_G + 2) / 3;
 
   signal slot1, slot2, slot5, slot6, slot7 : slot_t;
+  signal mon : std_logic_vector(3 downto 0);
   signal feat5 : feat_t;
   signal frame_start, track : std_logic;
   signal lc_rden, lc_preload, lc_nextvalid : std_logic;
@@ -138,9 +146,9 @@ begin
               Wr_Data => fa_wr, Out_Slot => slot7, Out_NextSlot => slot6);
 
   u_feature_ram : entity work.bt_ram_tdp
-    generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1)
+    generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, A_Addr => fa_addr, A_We => fa_we, A_Wr => fa_wr, A_Rd => fa_rd,
-              B_Addr => fb_addr, B_We => fb_we, B_Wr => fb_wr, B_Rd => fb_rd);
+              B_Addr => fb_addr, B_We => fb_we, B_Wr => fb_wr, B_Rd => fb_rd, Hazard => mon(0));
 
   u_track : entity work.bt_track_regions
     generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, FRAMES_G => FRAMES_G)
@@ -154,17 +162,17 @@ begin
               Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
 
   u_linked : entity work.bt_linked_labels
-    generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G)
+    generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
               Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
-              Mc_Cmd => mc_cmd, Mc_Label => mc_label, Dbg => Dbg_LL);
+              Mc_Cmd => mc_cmd, Mc_Label => mc_label, Dbg => Dbg_LL, Mon_Hazard => mon(1));
 
   u_merge : entity work.bt_merge_features
-    generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C)
+    generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Ram_Addr => fb_addr,
               Ram_We => fb_we, Ram_Wr => fb_wr, Ram_Rd => fb_rd, Out_Region => m_region, Out_Frame => m_frame,
-              Out_Feat => m_feat);
+              Out_Feat => m_feat, Mon_Hazard => mon(3 downto 2));
 
   -- per-frame queues: the filter configuration (from frame start) and the status flags (from frame end)
   track    <= not cfg_full;
@@ -214,4 +222,16 @@ begin
 
   Dbg_Slot      <= slot2;
   Dbg_QueueFull <= (fq_full and fq_push) or (st_full and st_push) or (info_full and info_push);
+
+  g_monitor : if MONITOR_G generate
+    p_monitor : process (Clk)
+    begin
+      if rising_edge(Clk) then
+        Mon_Hazard(4) <= (fq_full and fq_push) or (st_full and st_push) or (info_full and info_push);
+      end if;
+    end process;
+    Mon_Hazard(3 downto 0) <= mon;
+  else generate
+    Mon_Hazard <= (others => '0');
+  end generate;
 end architecture;

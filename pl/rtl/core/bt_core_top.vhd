@@ -21,7 +21,8 @@ entity bt_core_top is
     FEAT_COG_G      : boolean := true;
     FEAT_WEIGHTED_G : boolean := true;
     FEAT_OCTAGON_G  : boolean := true;
-    FEAT_MOMENTS_G  : boolean := true
+    FEAT_MOMENTS_G  : boolean := true;
+    MONITOR_G       : boolean := false  -- simulation builds: bt_core's checks on Mon_Hazard
   );
   port (
     Clk            : in  std_logic;
@@ -45,7 +46,8 @@ entity bt_core_top is
     Out_Dropped    : out std_logic;
     Out_Feat       : out feat_t;
     Out_FrameDone  : out std_logic;
-    Out_Status     : out frame_status_t
+    Out_Status     : out frame_status_t;
+    Mon_Hazard     : out std_logic_vector(4 downto 0)  -- bt_core's (0 unless MONITOR_G)
   );
 end entity;
 
@@ -92,7 +94,7 @@ begin
   u_core : entity work.bt_core
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
                  FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
-                 FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G)
+                 FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,
               In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, In_Cycle => in_cycle_r,
               Cfg_Enable => cfg_enable_r,
@@ -100,5 +102,5 @@ begin
               Cfg_MaxCount => cfg_maxcount_r, Cfg_RoiX0 => cfg_roix0_r, Cfg_RoiY0 => cfg_roiy0_r, Cfg_RoiX1 => cfg_roix1_r,
               Cfg_RoiY1 => cfg_roiy1_r, Out_Valid => Out_Valid, Out_Dropped => Out_Dropped, Out_Feat => Out_Feat,
               Out_FrameDone => Out_FrameDone, Out_Status => Out_Status, Dbg_LL => open, Dbg_Slot => open,
-              Dbg_QueueFull => open);
+              Dbg_QueueFull => open, Mon_Hazard => Mon_Hazard);
 end architecture;

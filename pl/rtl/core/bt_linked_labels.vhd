@@ -30,7 +30,8 @@ use work.bt_core_pkg.all;
 entity bt_linked_labels is
   generic (
     LABELS_G    : positive := 512;
-    DS_RD_REG_G : boolean  := true   -- register the disjoint-set RAM's words (see above)
+    DS_RD_REG_G : boolean  := true;  -- register the disjoint-set RAM's words (see above)
+    MONITOR_G   : boolean  := false  -- the RAM's collision check as logic on Mon_Hazard
   );
   port (
     Clk        : in  std_logic;
@@ -51,7 +52,8 @@ entity bt_linked_labels is
     -- merge-features control
     Mc_Cmd     : out mcmd_t;
     Mc_Label   : out label_t;
-    Dbg        : out ll_debug_t
+    Dbg        : out ll_debug_t;
+    Mon_Hazard : out std_logic := '0'  -- MONITOR_G: the disjoint-set RAM's ports collided (bt_ram_tdp)
   );
 end entity;
 
@@ -176,9 +178,9 @@ architecture rtl of bt_linked_labels is
   signal pool_v_i : std_logic;
 begin
   u_ds_ram : entity work.bt_ram_tdp
-    generic map (WIDTH_G => DW_C, DEPTH_G => LABELS_G + 1)
+    generic map (WIDTH_G => DW_C, DEPTH_G => LABELS_G + 1, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, A_Addr => a_addr, A_We => a_we, A_Wr => a_wr, A_Rd => a_rd,
-              B_Addr => b_addr, B_We => b_we, B_Wr => b_wr, B_Rd => b_rd);
+              B_Addr => b_addr, B_We => b_we, B_Wr => b_wr, B_Rd => b_rd, Hazard => Mon_Hazard);
 
   u_free_labels : entity work.bt_fifo
     generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G)

@@ -22,7 +22,8 @@ entity bt_merge_features is
   generic (
     MAX_H_G  : positive := 1024;
     LABELS_G : positive := 512;
-    WIDTHS_G : feat_widths_t
+    WIDTHS_G : feat_widths_t;
+    MONITOR_G : boolean := false  -- the simulation-only checks below as logic on Mon_Hazard
   );
   port (
     Clk        : in  std_logic;
@@ -35,7 +36,10 @@ entity bt_merge_features is
     Ram_Rd     : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
     Out_Region : out std_logic;
     Out_Frame  : out std_logic;
-    Out_Feat   : out feat_t
+    Out_Feat   : out feat_t;
+    -- MONITOR_G: bit 0 a command in the clock of a MERGE's write, bit 1 a command's label above
+    -- LABELS_G (each in the clock after); 0 in the synthesized build
+    Mon_Hazard : out std_logic_vector(1 downto 0) := "00"
   );
 end entity;
 
@@ -60,6 +64,23 @@ begin
   Ram_Addr <= lab_addr(wr_lab, LABELS_G) when wr_pend = '1' else lab_addr(Mc_Label, LABELS_G);
   Ram_We   <= wr_pend;
   Ram_Wr   <= feat_pack(merged, WIDTHS_G)(feat_bits(WIDTHS_G) - 1 downto 0);
+
+  g_monitor : if MONITOR_G generate
+    p_monitor : process (Clk)
+    begin
+      if rising_edge(Clk) then
+        Mon_Hazard <= "00";
+        if wr_pend = '1' and Mc_Cmd /= MC_NONE_S and Mc_Cmd /= MC_FRAME_S then
+          Mon_Hazard(0) <= '1';
+        end if;
+        if Mc_Cmd /= MC_NONE_S and Mc_Cmd /= MC_FRAME_S and Mc_Label > LABELS_G then
+          Mon_Hazard(1) <= '1';
+        end if;
+      end if;
+    end process;
+  else generate
+    Mon_Hazard <= "00";
+  end generate;
 
   -- pragma translate_off
   p_check : process (Clk)

@@ -29,7 +29,8 @@ typedef enum {
 
 typedef struct {
     uint32_t write_cycle;     /* the IP's cycle_counter when the window was written */
-    bt_window w;              /* in sensor pixels */
+    bt_window w;              /* the tracker's window (undistorted pixels) */
+    uint32_t sx0, sy0;        /* where it lies on the sensor: moved by the lens distortion (same size) */
     uint32_t readout;         /* 1: the camera's readout window (frames of its size), 0: the IP's ROI */
 } bt_app_window;
 

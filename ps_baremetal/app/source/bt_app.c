@@ -42,17 +42,37 @@ static void tracker_config(bt_app *a) {
 /* the window the tracker wants next: into the camera's readout window when the platform has one
  * (the IP then sees frames of the window's size and filters nothing), else into the IP's ROI
  * registers; remembered with the time it was written */
+/* the sensor's start of a window of the tracker: its centre moved by the lens (bt_optics_distort),
+ * the size kept, inside the image */
+static uint32_t shifted(double c_d, uint32_t len, uint32_t size) {
+    double a = floor(c_d - (len - 1) / 2.0 + 0.5);
+    if (!(a > 0)) a = 0;
+    if (a > (double)size - len) a = (double)size - len;
+    return (uint32_t)a;
+}
+
 static void write_window(bt_app *a) {
     bt_window w;
     bt_track_window(&a->trk, &w);
+    uint32_t sx0 = w.x0, sy0 = w.y0;
+    const uint32_t wl = w.x1 - w.x0 + 1, hl = w.y1 - w.y0 + 1;
+    if (w.target >= 0 && a->cfg.dist_k != 0) {
+        const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
+        double xd, yd;
+        (void)bt_optics_distort(&o, (w.x0 + w.x1) / 2.0, (w.y0 + w.y1) / 2.0, &xd, &yd);
+        sx0 = shifted(xd, wl, a->ip_width);
+        sy0 = shifted(yd, hl, a->ip_height);
+    }
     uint32_t readout = 0;
-    if (a->plat->camera_window && a->plat->camera_window(a->plat->ctx, w.x0, w.y0, w.x1, w.y1) == 0) readout = 1;
+    if (a->plat->camera_window &&
+        a->plat->camera_window(a->plat->ctx, sx0, sy0, sx0 + wl - 1, sy0 + hl - 1) == 0)
+        readout = 1;
     if (readout) {
         wr(a, BT_REGS_ROI_START_ADDR, 0);
-        wr(a, BT_REGS_ROI_END_ADDR, (w.x1 - w.x0) | (w.y1 - w.y0) << 16);
+        wr(a, BT_REGS_ROI_END_ADDR, (wl - 1) | (hl - 1) << 16);
     } else {
-        wr(a, BT_REGS_ROI_START_ADDR, w.x0 | w.y0 << 16);
-        wr(a, BT_REGS_ROI_END_ADDR, w.x1 | w.y1 << 16);
+        wr(a, BT_REGS_ROI_START_ADDR, sx0 | sy0 << 16);
+        wr(a, BT_REGS_ROI_END_ADDR, (sx0 + wl - 1) | (sy0 + hl - 1) << 16);
     }
     if (a->n_win == BT_APP_WINDOWS) {
         memmove(&a->win[0], &a->win[1], sizeof a->win[0] * (BT_APP_WINDOWS - 1));
@@ -60,13 +80,14 @@ static void write_window(bt_app *a) {
     }
     a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR);
     a->win[a->n_win].w = w;
+    a->win[a->n_win].sx0 = sx0, a->win[a->n_win].sy0 = sy0;
     a->win[a->n_win].readout = readout;
     a->n_win++;
 }
 
 /* the window a frame that started at cycle_start was captured with */
 static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
-    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0};
+    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0, 0, 0};
     const bt_app_window *w = &none;
     for (int i = 0; i < a->n_win; i++)
         if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = &a->win[i]; /* written before it started */
@@ -150,7 +171,7 @@ static uint32_t record(bt_app *a) {
     /* a flagged frame (overflow, malformed) may have wrong regions: it is reported, not tracked */
     if (!(flags & ((1u << BT_REGS_RECORD_FLAG_POOL_EXHAUSTED_BIT) | (1u << BT_REGS_RECORD_FLAG_JOIN_OVERFLOW_BIT)))) {
         const bt_app_window *used = window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
-        const double ox = used->readout ? used->w.x0 : 0.0, oy = used->readout ? used->w.y0 : 0.0;
+        const double ox = used->readout ? used->sx0 : 0.0, oy = used->readout ? used->sy0 : 0.0;
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
         for (int i = 0; i < a->n_pts; i++) /* sensor coordinates, then distortion corrected */
             bt_optics_undistort(&o, a->pts[i].x + ox, a->pts[i].y + oy, &a->pts[i].x, &a->pts[i].y);
