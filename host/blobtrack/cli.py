@@ -235,12 +235,14 @@ def bench(frames, ghdl) -> None:
 
 
 from .campaign import campaign_cmd
+from .stress import stress_cmd
 from .tools import config_cmd, listen_cmd, plot_cmd
 
 main.add_command(campaign_cmd)
 main.add_command(config_cmd)
 main.add_command(listen_cmd)
 main.add_command(plot_cmd)
+main.add_command(stress_cmd)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,203 @@
+# SPDX-License-Identifier: MIT
+"""Structured worst cases for the core's queues (issue 15): image families that make many runs in
+one line and merge them in a later one, at full width. `blobtrack stress` runs them through an
+engine at full load (1-clock blanking, a beat every clock) and prints each image's peak label,
+join-queue and finished-queue occupancy next to the build's sizes and the simple bounds of
+docs/pl/core.md, with whether the frame was exact (regions equal to the golden model's) or flagged."""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import click
+import numpy as np
+
+ON = 200
+
+
+def comb(w: int, h: int, pitch: int, bar: str = "bottom") -> np.ndarray:
+    """1-pixel vertical lines every `pitch` columns across the width, joined by a horizontal bar
+    in the bottom row (every tooth a label until the last row), the top row or the middle."""
+    img = np.zeros((h, w), np.uint8)
+    img[:, ::pitch] = ON
+    row = {"bottom": h - 1, "top": 0, "middle": h // 2}[bar]
+    img[row, :] = ON
+    return img
+
+
+def stacked_combs(w: int, h: int, teeth: int = 1, pitch: int = 3) -> np.ndarray:
+    """Combs of `teeth` rows on a bar, one above the other with an empty row between: every
+    `teeth + 2` rows, ceil(w / pitch) new labels that the bar joins and that then finish."""
+    img = np.zeros((h, w), np.uint8)
+    period = teeth + 2
+    for y0 in range(0, h - period + 1, period):
+        img[y0:y0 + teeth, ::pitch] = ON
+        img[y0 + teeth, :] = ON
+    return img
+
+
+def bricks(w: int, h: int, course: int = 3) -> np.ndarray:
+    """A brick wall: horizontal mortar lines every `course` rows, vertical joints offset by half a
+    brick in alternate courses (every course joins the bricks of the one above)."""
+    img = np.zeros((h, w), np.uint8)
+    img[::course, :] = ON
+    for y0 in range(0, h, course):
+        off = 0 if (y0 // course) % 2 == 0 else 3
+        img[y0:y0 + course, off::6] = ON
+    return img
+
+
+def dots_above_bar(w: int, h: int, pitch: int = 3) -> np.ndarray:
+    """Columns of dots (a dot every other row, one pixel wide) that a bar at the bottom joins."""
+    img = np.zeros((h, w), np.uint8)
+    img[0:h - 2:2, ::pitch] = ON
+    img[h - 2, ::pitch] = ON
+    img[h - 1, :] = ON
+    return img
+
+
+def zigzag(w: int, h: int) -> np.ndarray:
+    """Teeth joined at alternate ends, row after row: a comb whose bar moves down the image in steps,
+    so the same join work comes again on every step."""
+    img = np.zeros((h, w), np.uint8)
+    img[:, ::3] = ON
+    for y in range(8, h, 8):
+        img[y, ::6] = ON
+        img[y, 1::6] = ON  # pairs of teeth joined: (0,3), (6,9), ... then shifted
+        img[y, 2::6] = 0
+    return img
+
+
+def ladder(w: int, h: int, pitch: int = 3) -> np.ndarray:
+    """Rails (every `pitch` columns) of staggered lengths tied together one by one near the bottom."""
+    img = np.zeros((h, w), np.uint8)
+    rails = list(range(0, w, pitch))
+    for i, x in enumerate(rails):
+        img[(i * 7) % (h // 2):h - 1, x] = ON
+    for i in range(len(rails) - 1):
+        y = h - 1 - (i % max(1, h // 4))
+        img[y, rails[i]:rails[i + 1] + 1] = ON
+    return img
+
+
+def text_like(w: int, h: int, seed: int = 0) -> np.ndarray:
+    """Rows of glyph-like strokes (3x5 cells with random strokes, 1-pixel gaps closed, 2-pixel kept)."""
+    rng = np.random.default_rng(seed)
+    img = np.zeros((h, w), np.uint8)
+    for y0 in range(1, h - 6, 8):
+        for x0 in range(1, w - 4, 5):
+            cell = rng.random((5, 3)) < 0.5
+            img[y0:y0 + 5, x0:x0 + 3][cell] = ON
+    return img
+
+
+def spiral(w: int, h: int) -> np.ndarray:
+    from .images.generators import spiral as base
+
+    return base(w, h)
+
+
+FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
+    "comb": lambda w, h: [(f"comb p{p} {bar}", comb(w, h, p, bar)) for p in (3, 4, 5, 6)
+                          for bar in ("bottom", "top", "middle")],
+    "stacked_combs": lambda w, h: [(f"stacked t{t} p{p}", stacked_combs(w, h, t, p)) for t in (1, 2, 8) for p in (3, 6)],
+    "bricks": lambda w, h: [("bricks", bricks(w, h))],
+    "dots_above_bar": lambda w, h: [(f"dots p{p}", dots_above_bar(w, h, p)) for p in (3, 4)],
+    "zigzag": lambda w, h: [("zigzag", zigzag(w, h))],
+    "ladder": lambda w, h: [(f"ladder p{p}", ladder(w, h, p)) for p in (3, 4)],
+    "spiral": lambda w, h: [("spiral", spiral(w, h))],
+    "text": lambda w, h: [("text", text_like(w, h))],
+}
+
+
+def bounds(w: int) -> dict[str, int]:
+    """docs/pl/core.md: runs a line can hold after the closing, and what a comb needs of the queues."""
+    runs = math.ceil(w / 3)
+    return {"runs_per_line": runs, "labels_two_lines": 2 * runs}
+
+
+def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
+               labels: int | None = None, join_depth: int | None = None) -> list[dict]:
+    from .model import Config, region_key, run_frame
+    from .rtl import run_ghdl, run_verilator
+    from .rtl.ghdl import CameraTiming, CoreSize
+
+    size = CoreSize(width, height, labels=labels, join_depth=join_depth)
+    images = [(name, img, fam) for fam in families for name, img in FAMILIES[fam](width, height)]
+    cfg = Config(threshold=100)
+    runner = run_verilator if engine == "verilator" else run_ghdl
+    timing = CameraTiming(hblank=1, vblank=1)
+    # each image alone (an overflowed frame's backlog would flag the next one), then all back to back
+    res = [runner([img], cfg, timing, size=size)[0] for _, img, _ in images] if alone else \
+        runner([img for _, img, _ in images], cfg, timing, size=size)
+    rows = []
+    for (name, img, fam), r in zip(images, res):
+        want = run_frame(img, cfg)
+        st = r.status
+        exact = sorted(map(region_key, r.regions)) == sorted(map(region_key, want.regions))
+        rows.append({"image": name, "family": fam, "regions": len(want.regions), "labels": st["max_labels"],
+                     "join": st["max_join_queue"], "finished": st["max_finished_queue"],
+                     "flagged": bool(st["overflow"]), "exact": exact, "labels_size": st["labels"],
+                     "join_size": st["join_queue_depth"]})
+    return rows
+
+
+def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, labels: int | None = None,
+                join_depth: int | None = None) -> int:
+    """The fewest clocks of line blanking (1-clock frame blanking) that make the frame exact and
+    unflagged: a binary search; -1 when even `limit` does not."""
+    from .model import Config, region_key, run_frame
+    from .rtl import run_ghdl, run_verilator
+    from .rtl.ghdl import CameraTiming, CoreSize
+
+    h, w = img.shape
+    cfg = Config(threshold=100)
+    want = sorted(map(region_key, run_frame(img, cfg).regions))
+    runner = run_verilator if engine == "verilator" else run_ghdl
+
+    def ok(hb: int) -> bool:
+        r = runner([img], cfg, CameraTiming(hblank=hb, vblank=1), size=CoreSize(w, h, labels=labels,
+                                                                                join_depth=join_depth))[0]
+        return not r.status["overflow"] and sorted(map(region_key, r.regions)) == want
+
+    if not ok(limit):
+        return -1
+    lo, hi = 1, limit
+    while lo < hi:
+        mid = (lo + hi) // 2
+        lo, hi = (lo, mid) if ok(mid) else (mid + 1, hi)
+    return lo
+
+
+@click.command("stress")
+@click.option("--width", type=click.IntRange(8, 4095), default=1023, show_default=True)
+@click.option("--height", type=click.IntRange(8, 4096), default=1024, show_default=True)
+@click.option("--family", "families", multiple=True, type=click.Choice(sorted(FAMILIES)),
+              help="Families to run (default: all).")
+@click.option("--engine", type=click.Choice(["verilator", "ghdl"]), default="verilator", show_default=True)
+@click.option("--back-to-back", is_flag=True, help="All images in one stream (default: each frame alone).")
+@click.option("--find-idle", is_flag=True, help="For each flagged image: the line blanking that makes it exact.")
+@click.option("--labels", type=click.IntRange(2), default=None, help="LABELS_G (default: the default build's).")
+@click.option("--join-depth", type=click.IntRange(2), default=None, help="JQ_DEPTH_G (default: the default build's).")
+def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth) -> None:
+    """Structured worst cases at full load: peak queue occupancies against the build's sizes."""
+    rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
+                      join_depth=join_depth)
+    b = bounds(width)
+    click.echo(f"{width}x{height}, {engine}, full load (a beat every clock, 1-clock blanking); "
+               f"labels {rows[0]['labels_size']}, join queue {rows[0]['join_size']}; a line holds at most "
+               f"{b['runs_per_line']} runs")
+    click.echo(f"{'image':<18} {'regions':>7} {'labels':>7} {'join q':>7} {'fin q':>6}  result")
+    for r in rows:
+        verdict = "exact" if r["exact"] and not r["flagged"] else ("flagged" if r["flagged"] else "WRONG, not flagged")
+        extra = ""
+        if find_idle and r["flagged"]:
+            img = dict(FAMILIES[r["family"]](width, height))[r["image"]]
+            hb = idle_needed(img, engine, labels=labels, join_depth=join_depth)
+            beats = -(-width // 3)
+            extra = (f"; exact from {hb} clocks of line blanking ({100 * hb / (beats + hb):.0f} % idle)" if hb >= 0
+                     else "; not exact even at 4096 clocks of line blanking")
+        click.echo(f"{r['image']:<18} {r['regions']:>7} {r['labels']:>7} {r['join']:>7} {r['finished']:>6}  "
+                   f"{verdict}{extra}")
+    if any(not r["exact"] and not r["flagged"] for r in rows):
+        raise click.ClickException("a frame was wrong without its overflow flag")
