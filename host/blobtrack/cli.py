@@ -172,8 +172,12 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @click.option("--k", "k", type=click.FloatRange(-1e-6, 1e-6), default=None,
               help="Barrel distortion k of the lens (1/px^2, eq. 5.6); the firmware is configured with it. "
                    "Default: 1e-7 at 752x480, scaled with the sensor's half diagonal squared (the corners move "
-                   "by 2 %% on any sensor).")
+                   "by 2 % on any sensor).")
+@click.option("--centre", type=(float, float), default=None, metavar="CX CY",
+              help="Centre of distortion, pixels (default: the sensor's centre); the firmware is told it too.")
 @click.option("--exposure", type=click.FloatRange(1, 10000), default=20.0, show_default=True, help="Exposure, us.")
+@click.option("--shot-gain", type=click.FloatRange(0, 1000), default=4.0, show_default=True,
+              help="Electrons per DN for shot noise (0: no shot noise).")
 @click.option("--noise", type=click.FloatRange(0, 50), default=2.0, show_default=True, help="Read noise, DN.")
 @click.option("--hblank", type=click.IntRange(0, 100000), default=8, show_default=True, help="Line blanking, clocks.")
 @click.option("--vblank", type=click.IntRange(0, 10_000_000), default=200, show_default=True,
@@ -194,7 +198,7 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
               help="Only the core: moving LED spots, regions against the ground truth (no firmware).")
 @click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True,
               help="With --regions: the netlist or the golden model.")
-def demo(frames, robots, scene, seed, sensor, k, exposure, noise, hblank, vblank, pixel_rate, no_readout_window,
+def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, noise, hblank, vblank, pixel_rate, no_readout_window,
          can_if, channel, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
     """The whole system: robots -> camera -> synthesized IP -> firmware application -> CAN poses."""
     from .link import LinkError
@@ -213,7 +217,7 @@ def demo(frames, robots, scene, seed, sensor, k, exposure, noise, hblank, vblank
 
             k = default_k(sensor)
         cfg = DemoConfig(frames=frames, robots=robots, scene=scene, seed=seed, sensor=sensor, k=k,
-                         exposure_us=exposure, read_noise=noise,
+                         exposure_us=exposure, read_noise=noise, gain_e=shot_gain, centre=centre,
                          camera=CameraTiming(hblank, vblank, pixel_rate, not no_readout_window),
                          can=can_if, channel=channel, closed_loop=closed_loop, speed=speed)
         sys.exit(run_twin_demo(cfg, out_dir, html=html, plots=not no_plots))

@@ -49,6 +49,7 @@ class DemoConfig:
     exposure_us: float = 20.0
     read_noise: float = 2.0
     gain_e: float = 4.0             # electrons per DN (shot noise); 0: none
+    centre: tuple[float, float] | None = None  # centre of distortion (default: the sensor's centre)
     camera: CameraTiming = field(default_factory=CameraTiming)
     can: str = "virtual"
     channel: str | None = None
@@ -95,7 +96,8 @@ def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
         robots.append(Robot(path))
     cam = Camera(w, h, exposure_us=cfg.exposure_us, led_flux=230.0 / cfg.exposure_us, read_noise=cfg.read_noise,
                  gain_e=cfg.gain_e)
-    return Scene(robots, cam, Lens(cfg.k, w / 2, h / 2)), ctrl
+    cx, cy = cfg.centre or (w / 2, h / 2)
+    return Scene(robots, cam, Lens(cfg.k, cx, cy)), ctrl
 
 
 @dataclass
