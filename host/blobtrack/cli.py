@@ -188,6 +188,8 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @click.option("--can", "can_if", type=click.Choice(["virtual", "udp_multicast"]), default="virtual", show_default=True,
               help="python-can interface of the bus (udp_multicast: other processes can listen and send commands).")
 @click.option("--channel", default=None, help="Bus channel (virtual: a name; udp_multicast: a multicast group).")
+@click.option("--socketcand", type=click.IntRange(0, 65535), default=None, metavar="PORT",
+              help="Also serve the bus to socketcand clients on 127.0.0.1:PORT (0: a free port, printed).")
 @click.option("--closed-loop", is_flag=True, help="A controller on the bus drives the robots along squares (eq. 5.10).")
 @click.option("--speed", type=click.FloatRange(0.01, 10), default=1.0, show_default=True, help="Robot speed factor.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=Path("build/demo"),
@@ -199,7 +201,7 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True,
               help="With --regions: the netlist or the golden model.")
 def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, noise, hblank, vblank, pixel_rate, no_readout_window,
-         can_if, channel, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
+         can_if, channel, socketcand, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
     """The whole system: robots -> camera -> synthesized IP -> firmware application -> CAN poses."""
     from .link import LinkError
     from .rtl import SimulationError
@@ -219,7 +221,7 @@ def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, no
         cfg = DemoConfig(frames=frames, robots=robots, scene=scene, seed=seed, sensor=sensor, k=k,
                          exposure_us=exposure, read_noise=noise, gain_e=shot_gain, centre=centre,
                          camera=CameraTiming(hblank, vblank, pixel_rate, not no_readout_window),
-                         can=can_if, channel=channel, closed_loop=closed_loop, speed=speed)
+                         can=can_if, channel=channel, closed_loop=closed_loop, speed=speed, socketcand=socketcand)
         sys.exit(run_twin_demo(cfg, out_dir, html=html, plots=not no_plots))
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None

@@ -58,6 +58,7 @@ class DemoConfig:
     commands: list[tuple[int, str]] = field(default_factory=list)  # (frame, console line) before that frame
     can_commands: list[tuple[int, int, bytes]] = field(default_factory=list)  # (frame, id, data) from another node
     keep_images: bool = False       # keep every streamed window (tests compare engines on them)
+    socketcand: int | None = None   # serve the bus to socketcand clients on 127.0.0.1:PORT (0: any port)
 
 
 def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
@@ -195,6 +196,13 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     images: list = []
     replies: list[tuple[int, dict]] = []
     cmd_bus = open_bus(cfg.can, cfg.channel) if can_commands else None  # a third node: a host sending commands
+    server = None
+    if cfg.socketcand is not None:
+        from .socketcand import SocketcandServer
+
+        server = SocketcandServer(cfg.can, cfg.channel, port=cfg.socketcand)
+        print(f"socketcand server on 127.0.0.1:{server.port} (python-can: interface socketcand, "
+              f"host 127.0.0.1, port {server.port}, channel can0)", flush=True)
     sent = pending = 0
     own: collections.Counter = collections.Counter()
     echo = own if cfg.can != "virtual" else None  # only udp_multicast echoes a node's frames
@@ -249,6 +257,8 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
         host_bus.shutdown()
         if cmd_bus is not None:
             cmd_bus.shutdown()
+        if server is not None:
+            server.close()
     wall = time.perf_counter() - t0 - build_s
     truth = _identities(host.poses, frames, scene)
     return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, console, bus_errors,

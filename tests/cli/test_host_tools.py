@@ -162,3 +162,37 @@ def test_listen_and_config_on_the_twins_bus_from_other_processes(twin_bus, tmp_p
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "plot" / "trajectories.png").stat().st_size > 1000
     assert (tmp_path / "plot" / "intervals.png").stat().st_size > 1000
+
+
+def test_a_socketcand_client_joins_the_twins_bus():
+    proc = subprocess.Popen([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "200000", "--no-plots",
+                             "--socketcand", "0"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        line = ""
+        for _ in range(5):
+            if (line := proc.stdout.readline()).startswith("socketcand server on 127.0.0.1:"):
+                break
+        assert line.startswith("socketcand server on 127.0.0.1:"), line
+        port = int(line.split(":")[1].split()[0])
+        # python-can's own socketcand client
+        with can.Bus(interface="socketcand", host="127.0.0.1", port=port, channel="can0") as bus:
+            ids = set()
+            deadline = time.monotonic() + 120  # the first run builds the model
+            while not (0x120 in ids and any(0x100 <= i < 0x110 for i in ids)) and time.monotonic() < deadline:
+                m = bus.recv(timeout=1.0)
+                if m is not None:
+                    ids.add(m.arbitration_id)
+            assert 0x120 in ids and any(0x100 <= i < 0x110 for i in ids), ids  # frame status and poses
+            get = bytes([11, 0, 0])  # PARAM_GET threshold, value 0
+            bus.send(can.Message(arbitration_id=0x080, data=get, is_extended_id=False))
+            deadline = time.monotonic() + 10
+            reply = None
+            while reply is None and time.monotonic() < deadline:
+                m = bus.recv(timeout=1.0)
+                if m is not None and m.arbitration_id == 0x082:
+                    reply = bytes(m.data)
+            assert reply is not None and reply[0] == 11 and reply[1] == 0
+            assert int.from_bytes(reply[4:8], "little") == 128  # threshold, an integer parameter
+    finally:
+        proc.kill()
+        proc.wait(timeout=30)
