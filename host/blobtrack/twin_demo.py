@@ -29,6 +29,12 @@ from .twin import CameraTiming, Twin, TwinSize
 
 CLOCK_HZ = 100e6  # FCLK0: the IP's clock, the twin's time base
 SENSORS = {"752x480": (752, 480, 6.0), "2592x1944": (2592, 1944, 2.2)}  # the thesis' two cameras, pitch um
+# the fast-tracking window's half size: the firmware's default at 752x480; the thesis' 360x360 ROI on
+# the 5-Mpixel camera, whose 17 ms full frame lets a robot move far before its first fast update
+ROI_HALF = {"752x480": 48, "2592x1944": 180}
+# robot speeds on the 5-Mpixel camera: at most about 3 mm/s (the thesis' fast square), so that a
+# robot moves less than half the distance to its neighbour during a 17 ms full frame
+SPEED = {"752x480": 1.0, "2592x1944": 0.25}
 SCENES = ("mixed", "circles", "square", "lines", "random", "crossing")
 
 
@@ -63,10 +69,10 @@ class DemoConfig:
 
 def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
     w, h, _ = SENSORS[cfg.sensor]
-    n, v = cfg.robots, cfg.speed
     rng = np.random.default_rng(cfg.seed)
     robots, ctrl = [], []
-    sx, sy = w / 900, h / 500  # positions scale with the sensor
+    sx, sy = w / 900, h / 500  # positions scale with the sensor, speeds in pixels a second do not
+    n, v = cfg.robots, cfg.speed / sx * (752 / 900) * SPEED[cfg.sensor]
 
     def place(i: int) -> tuple[float, float]:
         return w * (i % 4 + 1) / 5 + rng.uniform(-20, 20) * sx, h * (0.3 if i % 8 < 4 else 0.7) + rng.uniform(-20, 20) * sy
@@ -170,7 +176,7 @@ class HostNode:
 
 def _configure(twin: Twin, cfg: DemoConfig, scene: Scene, pitch: float) -> None:
     spacing = [r.spacing for r in scene.robots]
-    lines = [f"set robots {cfg.robots}", f"set pixel_pitch {pitch}",
+    lines = [f"set robots {cfg.robots}", f"set pixel_pitch {pitch}", f"set roi_half {ROI_HALF[cfg.sensor]}",
              f"set distortion_c {scene.lens.cx} {scene.lens.cy}", f"set distortion_k {cfg.k!r}",
              f"set led_spacing {min(spacing) * 0.7:.1f} {max(spacing) * 1.3:.1f}"]
     for line in lines:
