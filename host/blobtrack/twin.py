@@ -121,6 +121,7 @@ class Twin:
     serve: Path | None = None   # run no application: be the UIO device of a client on this Unix socket
 
     def __post_init__(self) -> None:
+        build_dir().mkdir(parents=True, exist_ok=True)
         self._dir = tempfile.TemporaryDirectory(dir=build_dir())
         args = [str(build(self.size))] + (["--serve", str(self.serve)] if self.serve else [])
         self._proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
