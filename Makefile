@@ -44,7 +44,7 @@ synth: $(STAMP)
 	$(PY) -m blobtrack.synth
 
 campaign: $(STAMP)
-	$(VENV)/bin/blobtrack campaign --frames 100 --objects 20 --search 200
+	$(VENV)/bin/blobtrack campaign --frames 100 --objects 20 --search 200 --structured 200
 	$(PY) -m pytest -m campaign tests
 
 bench: $(STAMP)

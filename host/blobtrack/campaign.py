@@ -120,7 +120,8 @@ def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: i
 
 
 def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int, out: Path,
-                 seed: int = 1, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True) -> dict:
+                 seed: int = 1, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True,
+                 structured: int = 0) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     results = []
@@ -139,6 +140,10 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
               "ds_rd_reg": ds_rd_reg}
     if search:
         report["adversarial_search"] = adversarial_search(out, search, seed, ds_rd_reg=ds_rd_reg)
+    if structured:
+        from .stress import structured_search
+
+        report["structured_search"] = structured_search(structured, seed, out=out)
     report["mismatches"] = sum(r.mismatches for r in results) + report.get("adversarial_search", {}).get(
         "mismatches", 0)
     report["overflows"] = sum(r.overflows for r in results)
@@ -171,6 +176,13 @@ def markdown(rep: dict) -> str:
         lines += ["", (f"Adversarial search ({a['iterations']} mutations of a 126x128 image): labels {a['max_labels']}, "
                   f"join queue {a['max_join_queue']}, finished queue {a['max_finished_queue']}, frame-done "
                   f"latency {a['frame_done_latency']} clocks, overflow {a['overflow']}; saved as {a['image']}.")]
+    if "structured_search" in rep:
+        s = rep["structured_search"]
+        lines += ["", (f"Structured search ({s['iterations']} mutations from the fullest stress family, 126x128, "
+                  f"{100 * s['stall_prob']:.0f} % idle clocks, queues 4x the bounds): occupancy {s['start_occupancy']:.2f} -> {s['occupancy']:.2f} of "
+                  f"the bounds; labels {s['max_labels']} (bound 2*ceil(W/3) = {s['bound_labels']}), join queue "
+                  f"{s['max_join_queue']} (a comb's burst: ceil(W/3) = {s['bound_join']}); "
+                  f"overflow {s['overflow']}, wrong without a flag {s['silent_mismatches']}; saved as {s['image']}.")]
     lines += ["", ("Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "
               "below its last row. Queue figures are peak occupancies. Our finished queue holds every label, so "
               "it cannot overflow; its peak is reported for comparison with the thesis."), ""]
@@ -209,14 +221,16 @@ def plot(results: list[ClassResult], path: Path) -> None:
               help="Idle clocks of the camera stream (0.15: 85 MHz camera, 100 MHz core; 0: full load).")
 @click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
               help="Core built with the equivalence unit's RAM words registered (faster clock) or not.")
-def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg) -> None:
+@click.option("--structured", type=click.IntRange(0), default=0, show_default=True,
+              help="Mutations of the structured search that aims at the queue bounds (blobtrack.stress).")
+def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg, structured) -> None:
     """Queue sizing, exactness and latency over many frames (JSON, Markdown, PNG)."""
     try:
         size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
     except ValueError:
         raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
     rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5),
-                       ds_rd_reg)
+                       ds_rd_reg, structured)
     click.echo((Path(out) / "campaign.md").read_text())
     if rep["mismatches"] or rep["overflows"]:
         raise click.ClickException(f"{rep['mismatches']} mismatches, {rep['overflows']} overflowed frames")

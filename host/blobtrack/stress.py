@@ -201,3 +201,65 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
                    f"{verdict}{extra}")
     if any(not r["exact"] and not r["flagged"] for r in rows):
         raise click.ClickException("a frame was wrong without its overflow flag")
+
+
+def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, out=None,
+                      stall_prob: float = 0.15) -> dict:
+    """Hill climbing that aims at the bound: start from the family image that fills the queues most,
+    mutate it structurally (add a tooth, a bar piece, a dot row; clear a block) and keep what raises
+    the peak occupancy relative to the bounds of docs/pl/core.md, max(labels / 2 ceil(W/3),
+    join queue / ceil(W/3)), on a build with queues four times the bounds (so no peak is cut off by a
+    full queue), with the ZedBoard camera's 15 % idle clocks by default (at full load the dot fields
+    and stacked combs already need more than any bound: docs/pl/core.md). Above 1: an image needs
+    more than the bound. Every candidate is checked against the golden model: wrong and not flagged
+    counts."""
+    from .images import write_pgm
+    from .model import Config, region_key, run_frame
+    from .rtl import run_verilator
+    from .rtl.ghdl import CameraTiming, CoreSize
+
+    rng = np.random.default_rng(seed)
+    b = bounds(w)
+    bl, bj = b["labels_two_lines"], b["runs_per_line"]
+    cfg, timing = Config(threshold=100), CameraTiming(hblank=1, vblank=1, stall_prob=stall_prob, seed=seed)
+    size = CoreSize(w, h, labels=4 * bl, join_depth=4 * bj)
+    silent = 0
+
+    def score(img: np.ndarray) -> tuple[float, dict]:
+        nonlocal silent
+        r = run_verilator([img], cfg, timing, size=size)[0]
+        st = r.status
+        exact = sorted(map(region_key, r.regions)) == sorted(map(region_key, run_frame(img, cfg).regions))
+        silent += int(not exact and not st["overflow"])
+        occ = max(st["max_labels"] / bl, st["max_join_queue"] / bj)
+        return occ, {**st, "exact": exact}
+
+    seeds = [img for fam in FAMILIES for _, img in FAMILIES[fam](w, h)]
+    scored = [(score(img), img) for img in seeds]
+    (best_occ, best_st), best = max(scored, key=lambda s: s[0][0])
+    start = best_occ
+    for _ in range(iterations):
+        cand = best.copy()
+        op = rng.integers(4)
+        x, y = int(rng.integers(w)), int(rng.integers(h))
+        if op == 0:
+            cand[: y + 1, x] = ON                                  # a tooth down to row y
+        elif op == 1:
+            cand[y, x: x + int(rng.integers(3, w // 2))] = ON      # a bar piece
+        elif op == 2:
+            cand[y, ::int(rng.integers(3, 7))] = ON                # a row of dots
+        else:
+            cand[y: y + int(rng.integers(1, 8)), x: x + int(rng.integers(1, 16))] = 0  # clear a block
+        occ, st = score(cand)
+        if occ >= best_occ:
+            best, best_occ, best_st = cand, occ, st
+    path = None
+    if out is not None:
+        path = out / f"structured-search-{w}x{h}.pgm"
+        write_pgm(path, best)
+    return {"iterations": iterations, "stall_prob": stall_prob, "start_occupancy": start, "occupancy": best_occ,
+            "max_labels": best_st["max_labels"], "labels": best_st["labels"],
+            "max_join_queue": best_st["max_join_queue"], "join_queue_depth": best_st["join_queue_depth"],
+            "overflow": best_st["overflow"], "exact": best_st["exact"], "silent_mismatches": silent,
+            "bound_labels": b["labels_two_lines"], "bound_join": b["runs_per_line"],
+            "image": str(path) if path else None}

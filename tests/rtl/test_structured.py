@@ -33,3 +33,12 @@ def test_a_join_queue_of_ceil_w_over_3_holds_every_comb_burst():
 def test_the_rtl_with_its_assertions_is_exact_or_flagged_on_every_family():
     rows = run_stress(126, 40, list(FAMILIES), "ghdl")
     assert all(r["exact"] or r["flagged"] for r in rows), [r for r in rows if not (r["exact"] or r["flagged"])]
+
+
+def test_the_structured_search_climbs_and_checks_every_candidate():
+    from blobtrack.stress import structured_search
+
+    r = structured_search(12, seed=3, w=126, h=48)
+    assert r["occupancy"] >= r["start_occupancy"] >= 0.5  # a 126-wide comb's burst, relative to ceil(W/3)
+    assert r["silent_mismatches"] == 0  # every candidate exact or flagged
+    assert r["bound_join"] == 42 and r["bound_labels"] == 84
