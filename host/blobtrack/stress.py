@@ -117,12 +117,12 @@ def bounds(w: int) -> dict[str, int]:
 
 
 def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
-               labels: int | None = None, join_depth: int | None = None) -> list[dict]:
+               labels: int | None = None, join_depth: int | None = None, ds_rd_reg: bool = True) -> list[dict]:
     from .model import Config, region_key, run_frame
     from .rtl import run_ghdl, run_verilator
     from .rtl.ghdl import CameraTiming, CoreSize
 
-    size = CoreSize(width, height, labels=labels, join_depth=join_depth)
+    size = CoreSize(width, height, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg)
     images = [(name, img, fam) for fam in families for name, img in FAMILIES[fam](width, height)]
     cfg = Config(threshold=100)
     runner = run_verilator if engine == "verilator" else run_ghdl
@@ -143,7 +143,7 @@ def run_stress(width: int, height: int, families: list[str], engine: str, alone:
 
 
 def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, labels: int | None = None,
-                join_depth: int | None = None) -> int:
+                join_depth: int | None = None, ds_rd_reg: bool = True) -> int:
     """The fewest clocks of line blanking (1-clock frame blanking) that make the frame exact and
     unflagged: a binary search; -1 when even `limit` does not."""
     from .model import Config, region_key, run_frame
@@ -156,8 +156,8 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
     runner = run_verilator if engine == "verilator" else run_ghdl
 
     def ok(hb: int) -> bool:
-        r = runner([img], cfg, CameraTiming(hblank=hb, vblank=1), size=CoreSize(w, h, labels=labels,
-                                                                                join_depth=join_depth))[0]
+        r = runner([img], cfg, CameraTiming(hblank=hb, vblank=1),
+                   size=CoreSize(w, h, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg))[0]
         return not r.status["overflow"] and sorted(map(region_key, r.regions)) == want
 
     if not ok(limit):
@@ -179,10 +179,12 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--find-idle", is_flag=True, help="For each flagged image: the line blanking that makes it exact.")
 @click.option("--labels", type=click.IntRange(2), default=None, help="LABELS_G (default: the default build's).")
 @click.option("--join-depth", type=click.IntRange(2), default=None, help="JQ_DEPTH_G (default: the default build's).")
-def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth) -> None:
+@click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
+              help="The equivalence unit with its RAM words registered (the default build) or the thesis' timing.")
+def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth, ds_rd_reg) -> None:
     """Structured worst cases at full load: peak queue occupancies against the build's sizes."""
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
-                      join_depth=join_depth)
+                      join_depth=join_depth, ds_rd_reg=ds_rd_reg)
     b = bounds(width)
     click.echo(f"{width}x{height}, {engine}, full load (a beat every clock, 1-clock blanking); "
                f"labels {rows[0]['labels_size']}, join queue {rows[0]['join_size']}; a line holds at most "
@@ -193,7 +195,7 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
         extra = ""
         if find_idle and r["flagged"]:
             img = dict(FAMILIES[r["family"]](width, height))[r["image"]]
-            hb = idle_needed(img, engine, labels=labels, join_depth=join_depth)
+            hb = idle_needed(img, engine, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg)
             beats = -(-width // 3)
             extra = (f"; exact from {hb} clocks of line blanking ({100 * hb / (beats + hb):.0f} % idle)" if hb >= 0
                      else "; not exact even at 4096 clocks of line blanking")
