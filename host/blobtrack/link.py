@@ -6,6 +6,7 @@ pyserial (a device path or any pyserial URL such as socket://host:port)."""
 from __future__ import annotations
 
 import enum
+import itertools
 import re
 import time
 from dataclasses import dataclass
@@ -85,6 +86,11 @@ class Pose:
         return {"robot": self.robot, "x_um": self.x_um, "y_um": self.y_um, "angle": self.angle,
                 "counter": self.counter, "lost": int(self.lost), "initialising": int(self.initialising),
                 "corrected": int(self.corrected), "time": self.time}
+
+
+def counter_gaps(counters: list[int]) -> int:
+    """Pose frames lost between consecutive messages of one robot: gaps in the 5-bit counter."""
+    return sum((b - a) % 32 - 1 for a, b in itertools.pairwise(counters))
 
 
 def decode_pose(db, ident: int, data: bytes, t: float = 0.0, base: int = POSE_BASE) -> Pose | None:

@@ -59,7 +59,10 @@ class SocketcandServer:
             buf = ""
             try:
                 while not self.stop.is_set():
-                    while (m := bus.recv(timeout=0.01)) is not None:
+                    # a bounded batch of bus frames, then the client's commands (a busy bus must not starve them)
+                    for _ in range(64):
+                        if (m := bus.recv(timeout=0.01)) is None:
+                            break
                         ident = f"{m.arbitration_id:08X}" if m.is_extended_id else f"{m.arbitration_id:03X}"
                         t = m.timestamp or time.time()
                         conn.sendall(f"< frame {ident} {int(t)}.{int(t % 1 * 1e6):06d} {bytes(m.data).hex().upper()} >"

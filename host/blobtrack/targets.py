@@ -113,12 +113,13 @@ class CanTarget:
             raise LinkError(Exit.REFUSED, f"{name} takes integers 0..4294967295, not {values}")
         # one value a command: a pair that must stay ordered (min <= max) may need the other order
         for order in (range(count), reversed(range(count))):
-            results = [self._param(cmd, number, i, nums[i])["param_result"] for i in order]
+            replies = {i: self._param(cmd, number, i, nums[i]) for i in order}
+            results = [r["param_result"] for r in replies.values()]
             if all(r == 0 for r in results):
                 break
         else:
             raise LinkError(Exit.REFUSED, f"set {name} {' '.join(values)}: {RESULTS.get(max(results), max(results))}")
-        return self.get(name)[name]
+        return [self._text(replies[i]) for i in range(count)]  # each reply carries the value now in effect
 
     def status(self) -> dict[str, str]:
         got = self._send({"cmd": 8}, {ID_REPLY, ID_FRAME, ID_TRACKER},

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import click
 
-from .link import ID_FRAME, Console, Exit, LinkError, Pose, decode_pose, load_dbc, open_bus
+from .link import ID_FRAME, Console, Exit, LinkError, Pose, counter_gaps, decode_pose, load_dbc, open_bus
 
 RECORD_SUFFIXES = (".asc", ".blf", ".log", ".csv", ".trc")
 
@@ -149,10 +149,10 @@ class PoseStats:
     def rows(self) -> list[str]:
         out = []
         for r, ps in sorted(self.poses.items()):
-            lost = sum((b.counter - a.counter) % 32 - 1 for a, b in itertools.pairwise(ps))
+            lost = counter_gaps([p.counter for p in ps])
             iv = [b.time - a.time for a, b in itertools.pairwise(ps)]
-            rate = f"{1 / statistics.fmean(iv):.1f} Hz, jitter {statistics.pstdev(iv) * 1e6:.1f} us" if iv and \
-                statistics.fmean(iv) > 0 else "-"
+            mean = statistics.fmean(iv) if iv else 0.0
+            rate = f"{1 / mean:.1f} Hz, jitter {statistics.pstdev(iv) * 1e6:.1f} us" if mean > 0 else "-"
             last = ps[-1]
             out.append(f"robot {r}: {len(ps)} updates, {lost} lost (counter gaps), {sum(p.lost for p in ps)} flagged "
                        f"lost, {rate}; last x {last.x_um:.2f} um y {last.y_um:.2f} um angle {last.angle:.1f} deg")

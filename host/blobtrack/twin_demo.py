@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .closed_loop import DrivenRobot, PIController
-from .link import ID_COMMAND, ID_FRAME, ID_REPLY, decode_pose, load_dbc, open_bus
+from .link import ID_COMMAND, ID_FRAME, ID_REPLY, counter_gaps, decode_pose, load_dbc, open_bus
 from .robots import Camera, Circle, Lens, Line, RandomWalk, Robot, Scene, Square
 from .twin import CameraTiming, Twin, TwinSize
 
@@ -35,7 +35,6 @@ ROI_HALF = {"752x480": 48, "2592x1944": 180}
 # robot speeds on the 5-Mpixel camera: at most about 3 mm/s (the thesis' fast square), so that a
 # robot moves less than half the distance to its neighbour during a 17 ms full frame
 SPEED = {"752x480": 1.0, "2592x1944": 0.25}
-SCENES = ("mixed", "circles", "square", "lines", "random", "crossing")
 
 
 def default_k(sensor: str) -> float:
@@ -132,7 +131,6 @@ class DemoResult:
     clocks: int
     wall_s: float
     build_s: float
-    console: list[str]
     bus_errors: int
     closed_loop: list[tuple[float, int, float]] = field(default_factory=list)  # (t, robot, trajectory error px)
     images: list = field(default_factory=list)
@@ -147,7 +145,6 @@ class HostNode:
         self.status: list[dict] = []
         self.poses: list[Received] = []
         self.frame = -1
-        self.other = 0
         self.answer = False
         self.answers: list[dict] = []
 
@@ -166,8 +163,7 @@ class HostNode:
             self.status.append({**s, "frame": self.frame, "clock": clock})
             return None
         pose = decode_pose(self.db, ident, data, clock / CLOCK_HZ)
-        if pose is None:
-            self.other += 1
+        if pose is None:  # replies and tracker status: not this node's business
             return None
         r = Received(pose, self.frame, clock)
         self.poses.append(r)
@@ -257,7 +253,7 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                         replies.append((k, host.db.decode_message(ID_REPLY, bytes(m.data))))
                 if progress:
                     progress(1)
-            clocks, console, bus_errors = twin.clocks, list(twin.console), twin.bus_errors
+            clocks, bus_errors = twin.clocks, twin.bus_errors
     finally:
         tracker_bus.shutdown()
         host_bus.shutdown()
@@ -266,8 +262,8 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
         if server is not None:
             server.close()
     wall = time.perf_counter() - t0 - build_s
-    truth = _identities(host.poses, frames, scene)
-    return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, console, bus_errors,
+    truth = _identities(host.poses, frames, scene, pitch)
+    return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, bus_errors,
                       loop_err, images, replies)
 
 
@@ -311,25 +307,21 @@ def _control(ctrl, scene, r: Received, frames, pitch, now, loop_err) -> None:
     loop_err.append((now, i, math.hypot(x - tx, y - ty)))
 
 
-def _identities(poses: list[Received], frames: list[FrameMeta], scene: Scene) -> dict[int, int]:
+def _identities(poses: list[Received], frames: list[FrameMeta], scene: Scene, pitch: float) -> dict[int, int]:
     """Which scene robot each CAN robot index is: the nearest at its first pose."""
     ids: dict[int, int] = {}
     for r in poses:
         if r.pose.robot in ids or r.frame < 0:
             continue
         t = frames[r.frame].t
-        pitch = SENSORS_PITCH.get(scene.camera.width, 6.0)
         x, y = r.pose.x_um / pitch, r.pose.y_um / pitch
         ids[r.pose.robot] = min(range(len(scene.robots)), key=lambda j: math.dist(scene.robots[j].pose(t)[:2], (x, y)))
     return ids
 
 
-SENSORS_PITCH = {w: p for w, _, p in SENSORS.values()}
-
-
 def evaluate(res: DemoResult) -> dict:
     """Errors, rates and losses from what the host node received, against the ground truth."""
-    scene, pitch = res.scene, SENSORS_PITCH[res.scene.camera.width]
+    scene, pitch = res.scene, SENSORS[res.cfg.sensor][2]
     err, ang, dist_px, swaps = [], [], [], 0
     per_robot: dict[int, list[Received]] = {}
     for r in res.poses:
@@ -346,8 +338,7 @@ def evaluate(res: DemoResult) -> dict:
         dx, dy = scene.lens.distort(tx, ty)
         dist_px.append(math.hypot(dx - tx, dy - ty))
         ang.append(abs((r.pose.angle - math.degrees(tphi) + 90) % 180 - 90))  # two equal LEDs: modulo 180
-    lost = sum(sum((b.pose.counter - a.pose.counter) % 32 - 1 for a, b in itertools.pairwise(v))
-               for v in per_robot.values())
+    lost = sum(counter_gaps([r.pose.counter for r in v]) for v in per_robot.values())
     intervals = {k: [(b.clock - a.clock) / CLOCK_HZ for a, b in itertools.pairwise(v)
                      if not (a.pose.initialising or b.pose.initialising)]
                  for k, v in per_robot.items()}

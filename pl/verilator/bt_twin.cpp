@@ -245,19 +245,27 @@ void accept_client() {
     else close(c);  // one client (two connections) at a time
 }
 
+// poll the client's connections (and stdin when stdin_ready is given), serve what is ready;
+// returns poll's result
+int serve_ready(int timeout_ms, bool *stdin_ready = nullptr) {
+    pollfd p[4] = {{S.listen_fd, POLLIN, 0}, {S.reg_fd, POLLIN, 0}, {S.evt_fd, POLLIN, 0},
+                   {stdin_ready ? 0 : -1, POLLIN, 0}};
+    const int r = poll(p, 4, timeout_ms);
+    if (r <= 0) return r;
+    if (p[0].revents & POLLIN) accept_client();
+    if (S.reg_fd >= 0 && (p[1].revents & (POLLIN | POLLHUP))) serve_register();
+    if (S.evt_fd >= 0 && (p[2].revents & (POLLIN | POLLHUP))) serve_event();
+    if (stdin_ready) *stdin_ready = p[3].revents & (POLLIN | POLLHUP);
+    return r;
+}
+
 // after an event: serve the client until it re-enables the interrupt (at most 10 s of wall time)
 void wait_for_enable() {
     for (int waited_ms = 0; S.evt_fd >= 0 && !S.enabled;) {
-        pollfd p[3] = {{S.listen_fd, POLLIN, 0}, {S.reg_fd, POLLIN, 0}, {S.evt_fd, POLLIN, 0}};
-        const int r = poll(p, 3, 100);
-        if (r == 0 && (waited_ms += 100) >= 10000) {
+        if (serve_ready(100) == 0 && (waited_ms += 100) >= 10000) {
             std::printf("U twin: the client did not re-enable the interrupt within 10 s\n");
             return;
         }
-        if (r <= 0) continue;
-        if (p[0].revents & POLLIN) accept_client();
-        if (S.reg_fd >= 0 && (p[1].revents & (POLLIN | POLLHUP))) serve_register();
-        if (S.evt_fd >= 0 && (p[2].revents & (POLLIN | POLLHUP))) serve_event();
     }
 }
 
@@ -359,14 +367,8 @@ int main(int argc, char **argv) {
     char line[4096];
     for (;;) {
         if (S.listen_fd >= 0) {  // between commands: serve the client until a command comes
-            for (;;) {
-                pollfd p[4] = {{0, POLLIN, 0}, {S.listen_fd, POLLIN, 0}, {S.reg_fd, POLLIN, 0}, {S.evt_fd, POLLIN, 0}};
-                if (poll(p, 4, -1) < 0) break;
-                if (p[1].revents & POLLIN) accept_client();
-                if (S.reg_fd >= 0 && (p[2].revents & (POLLIN | POLLHUP))) serve_register();
-                if (S.evt_fd >= 0 && (p[3].revents & (POLLIN | POLLHUP))) serve_event();
-                if (p[0].revents & (POLLIN | POLLHUP)) break;
-            }
+            for (bool line_ready = false; !line_ready;)
+                if (serve_ready(-1, &line_ready) < 0) break;
         }
         if (!std::fgets(line, sizeof line, stdin)) break;
         line[strcspn(line, "\n")] = 0;
