@@ -154,7 +154,7 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
 
 
 def markdown(rep: dict) -> str:
-    lines = ["# Measurement campaign (Verilator netlist, sizing of thesis eqs. 3.25-3.27)", "",
+    lines = ["# Measurement campaign (Verilator netlist, the default build: labels and join queue sized by the worst-case bounds)", "",
              (f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
              f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks. Core: DS_RD_REG_G = "
              f"{str(rep.get('ds_rd_reg', True)).lower()}."), "",
@@ -179,10 +179,12 @@ def markdown(rep: dict) -> str:
     if "structured_search" in rep:
         s = rep["structured_search"]
         lines += ["", (f"Structured search ({s['iterations']} mutations from the fullest stress family, 126x128, "
-                  f"{100 * s['stall_prob']:.0f} % idle clocks, queues 4x the bounds): occupancy {s['start_occupancy']:.2f} -> {s['occupancy']:.2f} of "
-                  f"the bounds; labels {s['max_labels']} (bound 2*ceil(W/3) = {s['bound_labels']}), join queue "
-                  f"{s['max_join_queue']} (a comb's burst: ceil(W/3) = {s['bound_join']}); "
-                  f"overflow {s['overflow']}, wrong without a flag {s['silent_mismatches']}; saved as {s['image']}.")]
+                  f"{s['hblank']} clocks of line blanking ({100 * s['idle']:.0f} % idle, the throughput guarantee), "
+                  f"queues 4x the bounds): occupancy {s['start_occupancy']:.2f} -> {s['occupancy']:.2f} of "
+                  f"the bounds; labels {s['max_labels']} (bound {s['bound_labels']}), join queue "
+                  f"{s['max_join_queue']} (bound {s['bound_join']}); overflow {s['overflow']}, wrong without a "
+                  f"flag {s['silent_mismatches']}; exact on the default build: {s['default_build_exact']}; "
+                  f"saved as {s['image']}.")]
     lines += ["", ("Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "
               "below its last row. Queue figures are peak occupancies. Our finished queue holds every label, so "
               "it cannot overflow; its peak is reported for comparison with the thesis."), ""]

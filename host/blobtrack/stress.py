@@ -12,6 +12,8 @@ from collections.abc import Callable
 import click
 import numpy as np
 
+from .rtl.ghdl import join_bound, labels_bound, runs_bound
+
 ON = 200
 
 
@@ -110,14 +112,29 @@ FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
 }
 
 
+# The throughput guarantee (docs/pl/core.md, "Throughput"): every image is exact when each row of B beats
+# is followed by at least B * IDLE / (1 - IDLE) idle clocks (a fraction IDLE of the clocks idle). The stack
+# of one-row combs at pitch 3 sets it; no unit that does one operation at a time can serve it at full load.
+GUARANTEE_IDLE = 0.80
+
+
+def guarantee_hblank(width: int) -> int:
+    """Line blanking (clocks) of the throughput guarantee for rows of `width` pixels (3 a beat)."""
+    beats = -(-width // 3)
+    return math.ceil(beats * GUARANTEE_IDLE / (1 - GUARANTEE_IDLE) - 1e-9)
+
+
 def bounds(w: int) -> dict[str, int]:
-    """docs/pl/core.md: runs a line can hold after the closing, and what a comb needs of the queues."""
-    runs = math.ceil(w / 3)
-    return {"runs_per_line": runs, "labels_two_lines": 2 * runs}
+    """docs/pl/core.md: runs a line can hold after the closing, and the worst-case sizes built from it."""
+    return {"runs_per_line": runs_bound(w), "labels_two_lines": 2 * runs_bound(w), "labels": labels_bound(w),
+            "join": join_bound(w)}
 
 
 def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
-               labels: int | None = None, join_depth: int | None = None, ds_rd_reg: bool = True) -> list[dict]:
+               labels: int | None = None, join_depth: int | None = None, ds_rd_reg: bool = True,
+               hblank: int = 1) -> list[dict]:
+    """Each family image (alone, or all back to back) through `engine` with a beat every clock of a line
+    and `hblank` clocks of line blanking (1: full load); a row per image with its peaks and verdict."""
     from .model import Config, region_key, run_frame
     from .rtl import run_ghdl, run_verilator
     from .rtl.ghdl import CameraTiming, CoreSize
@@ -126,7 +143,7 @@ def run_stress(width: int, height: int, families: list[str], engine: str, alone:
     images = [(name, img, fam) for fam in families for name, img in FAMILIES[fam](width, height)]
     cfg = Config(threshold=100)
     runner = run_verilator if engine == "verilator" else run_ghdl
-    timing = CameraTiming(hblank=1, vblank=1)
+    timing = CameraTiming(hblank=hblank, vblank=1)
     # each image alone (an overflowed frame's backlog would flag the next one), then all back to back
     res = [runner([img], cfg, timing, size=size)[0] for _, img, _ in images] if alone else \
         runner([img for _, img, _ in images], cfg, timing, size=size)
@@ -181,12 +198,24 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--join-depth", type=click.IntRange(2), default=None, help="JQ_DEPTH_G (default: the default build's).")
 @click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
               help="The equivalence unit with its RAM words registered (the default build) or the thesis' timing.")
-def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth, ds_rd_reg) -> None:
-    """Structured worst cases at full load: peak queue occupancies against the build's sizes."""
+@click.option("--hblank", type=click.IntRange(1), default=None,
+              help="Clocks of line blanking (default 1: full load).")
+@click.option("--guarantee", is_flag=True,
+              help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle).")
+def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth, ds_rd_reg,
+               hblank, guarantee) -> None:
+    """Structured worst cases at full load (or with --hblank / --guarantee): peak queue occupancies against
+    the build's sizes and the bounds of docs/pl/core.md."""
+    if guarantee and hblank is not None:
+        raise click.UsageError("--guarantee and --hblank exclude each other")
+    hb = guarantee_hblank(width) if guarantee else (hblank or 1)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
-                      join_depth=join_depth, ds_rd_reg=ds_rd_reg)
+                      join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb)
     b = bounds(width)
-    click.echo(f"{width}x{height}, {engine}, full load (a beat every clock, 1-clock blanking); "
+    load = "full load (a beat every clock, 1-clock blanking)" if hb == 1 else \
+        f"{hb} clocks of line blanking ({100 * hb / (-(-width // 3) + hb):.1f} % idle)"
+    click.echo(f"labels bound {b['labels']}, join-queue bound {b['join']}")
+    click.echo(f"{width}x{height}, {engine}, {load}; "
                f"labels {rows[0]['labels_size']}, join queue {rows[0]['join_size']}; a line holds at most "
                f"{b['runs_per_line']} runs")
     click.echo(f"{'image':<18} {'regions':>7} {'labels':>7} {'join q':>7} {'fin q':>6}  result")
@@ -206,15 +235,15 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
 
 
 def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, out=None,
-                      stall_prob: float = 0.15) -> dict:
-    """Hill climbing that aims at the bound: start from the family image that fills the queues most,
+                      hblank: int | None = None) -> dict:
+    """Hill climbing that aims at the bounds: start from the family image that fills the queues most,
     mutate it structurally (add a tooth, a bar piece, a dot row; clear a block) and keep what raises
-    the peak occupancy relative to the bounds of docs/pl/core.md, max(labels / 2 ceil(W/3),
-    join queue / ceil(W/3)), on a build with queues four times the bounds (so no peak is cut off by a
-    full queue), with the ZedBoard camera's 15 % idle clocks by default (at full load the dot fields
-    and stacked combs already need more than any bound: docs/pl/core.md). Above 1: an image needs
-    more than the bound. Every candidate is checked against the golden model: wrong and not flagged
-    counts."""
+    the peak occupancy relative to the worst-case bounds of docs/pl/core.md, max(labels / labels_bound,
+    join queue / join_bound), on a build with queues four times the bounds (so no peak is cut off by a
+    full queue), with the line blanking of the throughput guarantee by default (at full load the dot
+    fields and stacked combs need more than any bound). Above 1: an image needs more than a bound.
+    Every candidate is checked against the golden model (wrong and not flagged counts), and the worst
+    image once more on the default build: it must be exact there."""
     from .images import write_pgm
     from .model import Config, region_key, run_frame
     from .rtl import run_verilator
@@ -222,16 +251,19 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
 
     rng = np.random.default_rng(seed)
     b = bounds(w)
-    bl, bj = b["labels_two_lines"], b["runs_per_line"]
-    cfg, timing = Config(threshold=100), CameraTiming(hblank=1, vblank=1, stall_prob=stall_prob, seed=seed)
+    bl, bj = b["labels"], b["join"]
+    hb = guarantee_hblank(w) if hblank is None else hblank
+    cfg, timing = Config(threshold=100), CameraTiming(hblank=hb, vblank=1)
     size = CoreSize(w, h, labels=4 * bl, join_depth=4 * bj)
     silent = 0
 
+    def exact_on(img: np.ndarray, sz: CoreSize) -> tuple[bool, dict]:
+        r = run_verilator([img], cfg, timing, size=sz)[0]
+        return sorted(map(region_key, r.regions)) == sorted(map(region_key, run_frame(img, cfg).regions)), r.status
+
     def score(img: np.ndarray) -> tuple[float, dict]:
         nonlocal silent
-        r = run_verilator([img], cfg, timing, size=size)[0]
-        st = r.status
-        exact = sorted(map(region_key, r.regions)) == sorted(map(region_key, run_frame(img, cfg).regions))
+        exact, st = exact_on(img, size)
         silent += int(not exact and not st["overflow"])
         occ = max(st["max_labels"] / bl, st["max_join_queue"] / bj)
         return occ, {**st, "exact": exact}
@@ -259,9 +291,12 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
     if out is not None:
         path = out / f"structured-search-{w}x{h}.pgm"
         write_pgm(path, best)
-    return {"iterations": iterations, "stall_prob": stall_prob, "start_occupancy": start, "occupancy": best_occ,
+    default_exact, default_st = exact_on(best, CoreSize(w, h))
+    return {"iterations": iterations, "hblank": hb, "idle": hb / (-(-w // 3) + hb),
+            "start_occupancy": start, "occupancy": best_occ,
             "max_labels": best_st["max_labels"], "labels": best_st["labels"],
             "max_join_queue": best_st["max_join_queue"], "join_queue_depth": best_st["join_queue_depth"],
             "overflow": best_st["overflow"], "exact": best_st["exact"], "silent_mismatches": silent,
-            "bound_labels": b["labels_two_lines"], "bound_join": b["runs_per_line"],
+            "bound_labels": bl, "bound_join": bj,
+            "default_build_exact": default_exact and not default_st["overflow"],
             "image": str(path) if path else None}

@@ -40,10 +40,9 @@ class SynthConfig:
     @property
     def generics(self) -> dict:
         if self.top == "bt_zed_top":
-            return {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
-                    "JQ_G": max(self.width // 8, 32)}
-        g = {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
-             "JQ_DEPTH_G": max(self.width // 8, 32)}
+            return {"MAX_W_G": self.width, "MAX_H_G": self.height}
+        # labels and join queue: bt_core's defaults (the worst-case bounds of docs/pl/core.md)
+        g = {"MAX_W_G": self.width, "MAX_H_G": self.height}
         if self.features == "thesis":
             g.update({"FEAT_WEIGHTED_G": "false", "FEAT_OCTAGON_G": "false"})
         if not self.ds_rd_reg:
@@ -275,6 +274,15 @@ def markdown(reports: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     configs = SMOKE if "--smoke" in argv else CONFIGS
+    only = [a.split("=", 1)[1] for a in argv if a.startswith("--only=")]
+    if only:  # --only=NAME[,NAME...]: a subset of the configurations (the report shows only them)
+        names = {n for o in only for n in o.split(",")}
+        unknown = names - {c.name for c in configs}
+        if unknown:
+            print(f"synth: unknown configuration(s) {', '.join(sorted(unknown))}; known: "
+                  f"{', '.join(c.name for c in configs)}", file=sys.stderr)
+            return 2
+        configs = [c for c in configs if c.name in names]
     out = build_dir() / ("synth-smoke" if "--smoke" in argv else "synth")
     out.mkdir(parents=True, exist_ok=True)
     try:

@@ -33,8 +33,8 @@ class TwinSize:
 
     @property
     def generics(self) -> dict[str, int | str]:
-        return {"MAX_W_G": self.width, "MAX_H_G": self.height, "LABELS_G": max(self.width // 2, 128),
-                "JQ_DEPTH_G": max(self.width // 8, 32), "FIFO_DEPTH_G": 64,
+        # labels and join queue: bt_core's defaults, the worst-case bounds for this width
+        return {"MAX_W_G": self.width, "MAX_H_G": self.height, "FIFO_DEPTH_G": 64,
                 "MONITOR_G": "true"}  # the core's simulation-only checks as logic: the twin stops on a hazard
 
 

@@ -1,38 +1,64 @@
 # SPDX-License-Identifier: MIT
-"""Structured worst cases (blobtrack.stress, issue 15) at full load: what the core guarantees today,
-every frame exact or flagged, never silently wrong; and the measured queue model of docs/pl/core.md
-(a comb's bar queues ceil(W/p) joins in one line while the equivalence unit serves one every
-~6.7 clocks)."""
+"""Structured worst cases (blobtrack.stress, issue 15) on the default build, sized by the worst-case
+bounds: at full load every frame is exact or flagged, never silently wrong, and every family but the
+dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
+docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~5.8 clocks);
+and the throughput guarantee: with its line blanking every family is exact, within the bounds, and a
+quarter less blanking is not enough for its worst family."""
 import math
 
-from blobtrack.stress import FAMILIES, run_stress
+import pytest
+from blobtrack.rtl.ghdl import join_bound, labels_bound
+from blobtrack.stress import FAMILIES, guarantee_hblank, run_stress
+
+C_J = 5.8  # clocks per join of a singleton into a set (docs/pl/core.md)
+SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text")
 
 
-def test_every_family_at_1023_wide_is_exact_or_flagged_on_the_netlist():
+def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netlist():
     rows = run_stress(1023, 48, list(FAMILIES), "verilator")
     assert len(rows) == sum(len(FAMILIES[f](1023, 48)) for f in FAMILIES)
     for r in rows:
         assert r["exact"] or r["flagged"], r
+        assert r["labels_size"] == 1007 and r["join_size"] == 511  # the default build: the bounds
+        if r["family"] in SERVED_AT_FULL_LOAD or r["image"] == "dots p4":
+            assert r["exact"] and not r["flagged"], r
+        if r["family"] == "comb" and "top" not in r["image"]:
+            pitch = int(r["image"].split()[1][1:])
+            teeth = math.ceil(1023 / pitch)
+            # the queue model: a join arrives every p/3 clocks, one leaves every C_J clocks
+            assert abs(r["join"] - teeth * (1 - pitch / 3 / C_J)) <= 4, r
+            assert r["join"] <= join_bound(1023) and r["labels"] <= labels_bound(1023)
     by = {r["image"]: r for r in rows}
-    # capacity: the default build's 127-entry join queue holds a pitch-6 comb's burst, not a pitch-3 one
-    assert by["comb p6 bottom"]["exact"] and by["comb p3 bottom"]["flagged"] and by["comb p3 top"]["exact"]
-    joins = math.ceil(1023 / 6)
-    assert abs(by["comb p6 bottom"]["join"] - joins * (1 - 2 / 6.7)) <= 3  # arrival every 2 clocks
+    assert by["stacked t1 p3"]["flagged"]  # needs the guarantee's idle clocks
 
 
-def test_a_join_queue_of_ceil_w_over_3_holds_every_comb_burst():
-    rows = run_stress(1023, 48, ["comb"], "verilator", join_depth=511)
+def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
+    hb = guarantee_hblank(1023)
+    assert hb == 4 * 341  # 80 % of the clocks idle
+    rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
-        pitch = int(r["image"].split()[1][1:])
-        if "top" not in r["image"]:
-            teeth = math.ceil(1023 / pitch)
-            assert abs(r["join"] - teeth * (1 - pitch / 3 / 6.7)) <= 3, r  # the measured queue model
+        # and within the bounds the default build is sized by
+        assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
+
+
+def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():
+    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=3 * 341)  # 75 % idle
+    assert any(r["flagged"] for r in rows if r["image"] == "stacked t1 p3")
+    assert all(r["exact"] or r["flagged"] for r in rows)
 
 
 def test_the_rtl_with_its_assertions_is_exact_or_flagged_on_every_family():
     rows = run_stress(126, 40, list(FAMILIES), "ghdl")
     assert all(r["exact"] or r["flagged"] for r in rows), [r for r in rows if not (r["exact"] or r["flagged"])]
+
+
+def test_the_rtl_with_its_assertions_meets_the_guarantee_at_126_wide():
+    rows = run_stress(126, 40, ["stacked_combs", "dots_above_bar", "comb"], "ghdl", hblank=guarantee_hblank(126))
+    for r in rows:
+        assert r["exact"] and not r["flagged"], r
+        assert r["labels"] <= labels_bound(126) and r["join"] <= join_bound(126), r
 
 
 def test_the_structured_search_climbs_and_checks_every_candidate():
@@ -41,4 +67,27 @@ def test_the_structured_search_climbs_and_checks_every_candidate():
     r = structured_search(12, seed=3, w=126, h=48)
     assert r["occupancy"] >= r["start_occupancy"] >= 0.5  # a 126-wide comb's burst, relative to ceil(W/3)
     assert r["silent_mismatches"] == 0  # every candidate exact or flagged
-    assert r["bound_join"] == 42 and r["bound_labels"] == 84
+    assert r["bound_join"] == 42 and r["bound_labels"] == 84 + 21
+    assert r["hblank"] == guarantee_hblank(126) and r["default_build_exact"]
+
+
+@pytest.mark.campaign
+def test_the_throughput_guarantee_at_2046_wide():
+    rows = run_stress(2046, 192, list(FAMILIES), "verilator", hblank=guarantee_hblank(2046))
+    for r in rows:
+        assert r["labels_size"] == 2031 and r["join_size"] == 1023
+        assert r["exact"] and not r["flagged"], r
+        assert r["labels"] <= labels_bound(2046) and r["join"] <= join_bound(2046), r
+
+
+@pytest.mark.campaign
+def test_the_throughput_guarantee_on_the_noise_and_ellipse_campaign(tmp_path):
+    from blobtrack.campaign import run_campaign
+    from blobtrack.rtl.ghdl import CameraTiming
+    from blobtrack.stress import GUARANTEE_IDLE
+
+    rep = run_campaign(10, [(126, 128), (1023, 1024), (2046, 2048)], 5, 0, tmp_path, 1,
+                       CameraTiming(stall_prob=GUARANTEE_IDLE, seed=5))
+    for c in rep["classes"]:
+        assert c["mismatches"] == 0 and c["overflows"] == 0, c
+        assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c

@@ -38,9 +38,41 @@ class CameraTiming:
     repeat: int = 1
 
 
+def runs_bound(width: int) -> int:
+    """Runs a line of `width` pixels can hold after the closing (two background pixels between runs)."""
+    return (width + 2) // 3
+
+
+def labels_bound(width: int) -> int:
+    """bt_core_pkg.labels_bound: labels with a run in the last two rows plus half a row of finished ones
+    waiting for the equivalence unit."""
+    return 2 * runs_bound(width) + (runs_bound(width) + 1) // 2
+
+
+def join_bound(width: int) -> int:
+    """bt_core_pkg.join_bound: one row's joins and new-label notices."""
+    return runs_bound(width)
+
+
+FRAMES = 16  # bt_core's FRAMES_G (bt_core_pkg.FRAMES_DEFAULT_C)
+
+
+def full_depth(n: int) -> int:
+    """n rounded up to 2^k - 1 (a block RAM of 2^k words; entry 0 unused)."""
+    return 2 ** n.bit_length() - 1
+
+
+def labels_for(width: int) -> int:
+    """bt_core_pkg.labels_for: the label bound, rounded up so that labels + FRAMES frame markers fill
+    2^k - 1 entries of the finished and round-robin queues."""
+    return full_depth(labels_bound(width) + FRAMES) - FRAMES
+
+
 @dataclass(frozen=True)
 class CoreSize:
-    """Synthesis-time parameters of the core (defaults follow thesis equations 3.25-3.27)."""
+    """Synthesis-time parameters of the core. Labels and join queue default to the worst-case bounds of
+    docs/pl/core.md (bt_core_pkg.labels_for / join_for); smaller explicit sizes build with
+    SIZE_CHECK_G => false (tests of the overflow flags)."""
 
     max_width: int
     max_height: int
@@ -52,11 +84,16 @@ class CoreSize:
 
     @property
     def n_labels(self) -> int:
-        return self.labels or max(self.max_width // 2, 128)
+        return self.labels or labels_for(self.max_width)
 
     @property
     def n_join(self) -> int:
-        return self.join_depth or max(self.max_width // 8, 32)
+        return self.join_depth or full_depth(join_bound(self.max_width))
+
+    @property
+    def size_check(self) -> bool:
+        """True when the sizes meet the worst-case bounds (bt_core then asserts them)."""
+        return self.n_labels >= labels_bound(self.max_width) and self.n_join >= join_bound(self.max_width)
 
 
 @dataclass
@@ -176,7 +213,7 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
         gen = {
             "LIST_FILE": str(d / "frames.lst"), "OUT_FILE": str(d / "out.txt"),
             "MAX_W": size.max_width, "MAX_H": size.max_height, "LABELS": size.n_labels, "JQ_DEPTH": size.n_join,
-            "DS_RD_REG": int(size.ds_rd_reg),
+            "DS_RD_REG": int(size.ds_rd_reg), "SIZE_CHECK": int(size.size_check),
             "THRESHOLD": cfg.threshold, "WEIGHT_OFFS": int(cfg.weight == "offset"), "MIN_COUNT": cfg.min_count,
             "MAX_COUNT": min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1),
             "ROI_X0": roi[0], "ROI_Y0": roi[1], "ROI_X1": min(roi[2], 65535), "ROI_Y1": min(roi[3], 65535),

@@ -36,6 +36,7 @@ def netlist(size: CoreSize, out: Path) -> Path:
         _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], work)
     gen = {"MAX_W_G": size.max_width, "MAX_H_G": size.max_height, "LABELS_G": size.n_labels,
            "JQ_DEPTH_G": size.n_join, "DS_RD_REG_G": str(size.ds_rd_reg).lower(),
+           "SIZE_CHECK_G": str(size.size_check).lower(),
            "MONITOR_G": "true"}  # the simulation-only checks as logic: bt_vsim stops on a hazard
     res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}", *[f"-g{k}={v}" for k, v in gen.items()],
                 "--out=verilog", "bt_core_top"], work)

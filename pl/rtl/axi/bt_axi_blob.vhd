@@ -28,12 +28,14 @@ entity bt_axi_blob is
   generic (
     MAX_W_G      : positive := 1023;
     MAX_H_G      : positive := 1024;
-    LABELS_G     : positive := 512;
-    JQ_DEPTH_G   : positive := 128;
+    LABELS_G     : positive := labels_for(MAX_W_G);  -- the worst-case bound, docs/pl/core.md
+    JQ_DEPTH_G   : positive := join_for(MAX_W_G);  -- the worst-case bound
     FIFO_DEPTH_G : positive := 64;    -- regions
     REC_DEPTH_G  : positive := 16;    -- frame records
     ADDR_W_G     : positive := 32;
     BASE_ADDR_G  : natural  := 0;     -- byte address of register 0 on the bus
+    -- false only for builds below the worst-case bound (tests of the overflow flags)
+    SIZE_CHECK_G    : boolean := true;
     MONITOR_G    : boolean  := false  -- simulation builds: the core's checks on mon_hazard
   );
   port (
@@ -176,7 +178,7 @@ begin
 
   u_core : entity work.bt_core_top
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
-                 MONITOR_G => MONITOR_G)
+                 MONITOR_G => MONITOR_G, SIZE_CHECK_G => SIZE_CHECK_G)
     port map (Clk => s_axi_aclk, Rst => core_rst, In_FrameValid => l_fv, In_LineValid => l_lv,
               In_DataValid => l_dv, In_Data => l_data, In_Keep => l_keep, In_Cycle => cycles,
               Cfg_Enable => r_control(BT_CONTROL_ENABLE_LSB_C),

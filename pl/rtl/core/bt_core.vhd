@@ -21,9 +21,9 @@ entity bt_core is
   generic (
     MAX_W_G    : positive := 1023;
     MAX_H_G    : positive := 1024;
-    LABELS_G   : positive := 512;    -- max(MAX_W/2, 128), eq. 3.25
-    JQ_DEPTH_G : positive := 128;    -- max(MAX_W/8, 32), eq. 3.27
-    FRAMES_G   : positive := 16;     -- frames in flight with their own status
+    LABELS_G   : positive := labels_for(MAX_W_G);  -- the worst-case bound (was eq. 3.25), docs/pl/core.md
+    JQ_DEPTH_G : positive := join_for(MAX_W_G);  -- the worst-case bound
+    FRAMES_G   : positive := FRAMES_DEFAULT_C;  -- frames in flight with their own status (16)
     -- the equivalence unit registers its RAM's words (faster clock, more clocks per operation)
     DS_RD_REG_G : boolean := true;
     -- optional feature groups (count and bounding box are always built)
@@ -33,6 +33,8 @@ entity bt_core is
     FEAT_MOMENTS_G  : boolean := true;   -- sum_xx, sum_yy, sum_xy
     -- simulation builds of the netlist (Verilator): the simulation-only checks as logic on
     -- Mon_Hazard, which the harness reads every clock; false in the synthesized build
+    -- false only for builds below the worst-case bound (tests of the overflow flags)
+    SIZE_CHECK_G    : boolean := true;
     MONITOR_G       : boolean := false
   );
   port (
@@ -114,6 +116,16 @@ architecture rtl of bt_core is
 begin
   assert LABELS_G >= 2 report "bt_core: LABELS_G must be at least 2" severity failure;
   assert JQ_DEPTH_G >= 2 report "bt_core: JQ_DEPTH_G must be at least 2" severity failure;
+  -- the worst-case sizes (docs/pl/core.md): a build below them can lose regions on structured
+  -- images (flagged in the frame status), so it must say so with SIZE_CHECK_G => false
+  assert not SIZE_CHECK_G or LABELS_G >= labels_bound(MAX_W_G)
+    report "bt_core: LABELS_G = " & integer'image(LABELS_G) & " is below the worst-case bound "
+           & integer'image(labels_bound(MAX_W_G)) & " for MAX_W_G = " & integer'image(MAX_W_G)
+           & " (3 * ceil(MAX_W_G / 3)); set SIZE_CHECK_G => false for an undersized build" severity failure;
+  assert not SIZE_CHECK_G or JQ_DEPTH_G >= join_bound(MAX_W_G)
+    report "bt_core: JQ_DEPTH_G = " & integer'image(JQ_DEPTH_G) & " is below the worst-case bound "
+           & integer'image(join_bound(MAX_W_G)) & " for MAX_W_G = " & integer'image(MAX_W_G)
+           & " (ceil(MAX_W_G / 3)); set SIZE_CHECK_G => false for an undersized build" severity failure;
 
   u_preproc : entity work.bt_preproc
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G)

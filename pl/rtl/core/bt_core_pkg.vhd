@@ -58,6 +58,21 @@ package bt_core_pkg is
   -- and simulation stops on the address port's range
   function lab_addr(l : unsigned; labels : natural) return natural;
 
+  -- worst-case sizes (docs/pl/core.md, "Worst-case sizes"): after the closing, runs in a line are
+  -- separated by at least two background pixels, so a line of max_w pixels holds at most
+  -- ceil(max_w / 3) runs. Labels: those with a run in the last two rows, plus the finished ones
+  -- waiting for the equivalence unit: a row finishes at most one label a clock and the unit removes
+  -- a one-label region every two clocks, so half a row's runs; join queue: one row's joins and
+  -- new-label notices.
+  function runs_bound(max_w : positive) return positive;
+  function labels_bound(max_w : positive) return positive;
+  function join_bound(max_w : positive) return positive;
+  -- the default sizes, the bounds rounded up to full block-RAM depths: labels so that the finished
+  -- and round-robin queues (labels + FRAMES_G frame markers) fill 2^k - 1 entries, 2^k - 1 joins
+  constant FRAMES_DEFAULT_C : positive := 16;  -- bt_core's FRAMES_G default
+  function labels_for(max_w : positive) return positive;
+  function join_for(max_w : positive) return positive;
+
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
   function feat_bits(wd : feat_widths_t) return natural;
   -- feat_pack returns FEAT_MAX_BITS_C bits; the record is in the low feat_bits(wd) of them
@@ -190,6 +205,31 @@ package body bt_core_pkg is
       return 0;
     end if;
     return to_integer(ll(bits_for(labels) - 1 downto 0));
+  end function;
+
+  function runs_bound(max_w : positive) return positive is
+  begin
+    return (max_w + 2) / 3;
+  end function;
+
+  function labels_bound(max_w : positive) return positive is
+  begin
+    return 2 * runs_bound(max_w) + (runs_bound(max_w) + 1) / 2;
+  end function;
+
+  function join_bound(max_w : positive) return positive is
+  begin
+    return runs_bound(max_w);
+  end function;
+
+  function labels_for(max_w : positive) return positive is
+  begin
+    return 2 ** bits_for(labels_bound(max_w) + FRAMES_DEFAULT_C) - 1 - FRAMES_DEFAULT_C;
+  end function;
+
+  function join_for(max_w : positive) return positive is
+  begin
+    return 2 ** bits_for(join_bound(max_w)) - 1;
   end function;
 
   function bits_for_u(n : unsigned) return natural is

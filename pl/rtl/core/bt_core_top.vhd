@@ -14,14 +14,16 @@ entity bt_core_top is
   generic (
     MAX_W_G         : positive := 1023;
     MAX_H_G         : positive := 1024;
-    LABELS_G        : positive := 512;
-    JQ_DEPTH_G      : positive := 128;
-    FRAMES_G        : positive := 16;
+    LABELS_G        : positive := labels_for(MAX_W_G);  -- the worst-case bound, docs/pl/core.md
+    JQ_DEPTH_G      : positive := join_for(MAX_W_G);  -- the worst-case bound
+    FRAMES_G        : positive := FRAMES_DEFAULT_C;
     DS_RD_REG_G     : boolean  := true;
     FEAT_COG_G      : boolean := true;
     FEAT_WEIGHTED_G : boolean := true;
     FEAT_OCTAGON_G  : boolean := true;
     FEAT_MOMENTS_G  : boolean := true;
+    -- false only for builds below the worst-case bound (tests of the overflow flags)
+    SIZE_CHECK_G    : boolean := true;
     MONITOR_G       : boolean := false  -- simulation builds: bt_core's checks on Mon_Hazard
   );
   port (
@@ -94,7 +96,8 @@ begin
   u_core : entity work.bt_core
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
                  FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
-                 FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G, MONITOR_G => MONITOR_G)
+                 FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G, MONITOR_G => MONITOR_G,
+                 SIZE_CHECK_G => SIZE_CHECK_G)
     port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,
               In_DataValid => in_datavalid_r, In_Data => in_data_r, In_Keep => in_keep_r, In_Cycle => in_cycle_r,
               Cfg_Enable => cfg_enable_r,

@@ -23,8 +23,8 @@ use work.bt_core_pkg.all;
 entity bt_first_pass is
   generic (
     MAX_W_G    : positive := 1023;
-    LABELS_G   : positive := 512;
-    JQ_DEPTH_G : positive := 128
+    LABELS_G   : positive := labels_for(MAX_W_G);  -- the worst-case bound, docs/pl/core.md
+    JQ_DEPTH_G : positive := join_for(MAX_W_G)
   );
   port (
     Clk          : in  std_logic;

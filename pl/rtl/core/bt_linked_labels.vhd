@@ -153,6 +153,7 @@ architecture rtl of bt_linked_labels is
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
   signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
+  signal q_hold   : std_logic;  -- the read registers keep their words for the next state
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -210,6 +211,7 @@ begin
     variable jq_v, fq_v : std_logic;
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
+    variable hold : std_logic;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -235,6 +237,16 @@ begin
             aa := na; awe := '1';
             aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
             v.state := IDLE_S;
+            -- with no further join-queue entry waiting, port B starts a finished label in the same
+            -- clock (a field of dots: a new label and a finished one every two clocks); a finished
+            -- label has no join left in the queue, and the new one is not it (it was in the pool)
+            if Jq_Valid = '0' and fq_v = '1' and fq_l /= 0 and bwe = '0' then
+              fpop := '1';
+              v.f := fq_l;
+              ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
+              v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
+              v.state := CHECK_FINISHED_S;
+            end if;
           elsif bwe = '0' then
             ba := na; bwe := '1';
             bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
@@ -311,6 +323,7 @@ begin
     cmd := MC_NONE_S; cmd_lab := (others => '0');
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
+    hold := '0';
     e1 := unpack(a_w);
     ec := WORD_NONE_C;
     ep := WORD_NONE_C;
@@ -356,6 +369,13 @@ begin
           wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
           wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
           dispatch;
+        elsif DS_RD_REG_G and e1.mst = r.ja and e2.mst = r.jb then
+          -- both labels are masters: their words are the masters' words, so they stay in the read
+          -- registers for checkMasterFlags instead of being read again (two clocks less a join)
+          hold := '1';
+          v.ma := r.ja;
+          v.mb := r.jb;
+          v.state := CHECK_MASTER_FLAGS_S;
         else
           rd_a(e1.mst);
           rd_b(e2.mst);
@@ -599,6 +619,7 @@ begin
       v.in_use := 0;
     end if;
 
+    q_hold <= hold;
     a_addr <= lab_addr(aa, LABELS_G);
     b_addr <= lab_addr(ba, LABELS_G);
     a_we <= awe; b_we <= bwe;
@@ -642,8 +663,10 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
-      a_q <= a_rd;
-      b_q <= b_rd;
+      if q_hold = '0' then
+        a_q <= a_rd;
+        b_q <= b_rd;
+      end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
       if Rst = '1' then

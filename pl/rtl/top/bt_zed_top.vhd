@@ -12,13 +12,14 @@
 library ieee;
 use ieee.std_logic_1164.all;
 use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
 
 entity bt_zed_top is
   generic (
     MAX_W_G  : positive := 1023;
     MAX_H_G  : positive := 1024;
-    LABELS_G : positive := 512;
-    JQ_G     : positive := 128;
+    LABELS_G : positive := labels_for(MAX_W_G);  -- the worst-case bound, docs/pl/core.md
+    JQ_G     : positive := join_for(MAX_W_G);  -- the worst-case bound
     BAYER_G  : boolean := false
   );
   port (
