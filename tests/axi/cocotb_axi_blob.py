@@ -114,13 +114,16 @@ class Tb:
             await ClockCycles(self.dut.s_axi_aclk, 50)
         raise AssertionError("no frame-done")
 
-    async def pop_stream(self):
-        """Pop the result window until it is empty: ("region", dict) and ("frame", dict) items in order."""
+    async def pop_stream(self, settled=True):
+        """Pop the result window until it is empty: ("region", dict) and ("frame", dict) items in order.
+        `settled`: no region can arrive any more, so status.fifo_empty must agree with an empty window
+        (while a frame streams, a region may arrive between the two reads)."""
         out = []
         while True:
             kind = regs.field(await self.rd("result_kind"), "result_kind", "kind")
             if kind == regs.RESULT_KIND_NONE:
-                assert (await self.rd("status")) & 1  # fifo_empty agrees
+                if settled:
+                    assert (await self.rd("status")) & 1  # fifo_empty agrees
                 return out
             if kind == regs.RESULT_KIND_REGION:
                 words = [await self.rd(regs.RESULT_BASE + 4 * i) for i in range(regs.RESULT_LENGTH)]
@@ -135,9 +138,9 @@ class Tb:
                 out.append(("frame", decode_record([await self.rd(regs.RESULT_BASE + 4 * i) for i in range(12)])))
             await self.wr("command", 2)
 
-    async def pop_all(self):
+    async def pop_all(self, settled=True):
         """The regions of the result stream (its frame records are kept in self.records)."""
-        items = await self.pop_stream()
+        items = await self.pop_stream(settled)
         self.records += [v for k, v in items if k == "frame"]
         return [v for k, v in items if k == "region"]
 
@@ -262,7 +265,7 @@ async def random_bus_delays_and_simultaneous_access(dut):
     # pop regions while the frame is still streaming in
     got = []
     while not streamer.done():
-        got += await tb.pop_all()
+        got += await tb.pop_all(settled=False)
     await tb.wait_frames(1)
     got += await tb.pop_all()
     want = run_frame(img, Config(threshold=140))

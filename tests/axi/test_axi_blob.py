@@ -7,7 +7,8 @@ from blobtrack.rtl.files import AXI_FILES, RTL_FILES
 from blobtrack.rtl.ghdl import ROOT
 
 SOURCES = [ROOT / f for f in RTL_FILES + AXI_FILES]
-GENERICS = {"MAX_W_G": 64, "MAX_H_G": 48, "LABELS_G": 64, "JQ_DEPTH_G": 16, "FIFO_DEPTH_G": 8}
+GENERICS = {"MAX_W_G": 64, "MAX_H_G": 48, "LABELS_G": 64, "JQ_DEPTH_G": 8, "FIFO_DEPTH_G": 8,
+            "SIZE_CHECK_G": False}  # below the bounds: the overflow flags can be exercised
 
 
 def test_axi_wrapper_with_cocotb(tmp_path):

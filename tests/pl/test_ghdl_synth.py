@@ -9,8 +9,8 @@ from blobtrack.rtl.ghdl import ROOT, RTL_FILES
 
 @pytest.mark.parametrize("generics", [
     {},
-    {"MAX_W_G": 255, "MAX_H_G": 256, "LABELS_G": 128, "JQ_DEPTH_G": 32},
-    {"MAX_W_G": 8, "MAX_H_G": 5, "LABELS_G": 4, "JQ_DEPTH_G": 2},
+    {"MAX_W_G": 255, "MAX_H_G": 256},  # labels and join queue: the worst-case bounds
+    {"MAX_W_G": 8, "MAX_H_G": 5, "LABELS_G": 4, "JQ_DEPTH_G": 2, "SIZE_CHECK_G": "false"},  # below them
 ], ids=["default-1023x1024", "255x256", "tiny"])
 def test_core_synthesizes_without_latches(tmp_path, generics):
     for f in RTL_FILES:

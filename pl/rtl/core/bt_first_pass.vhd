@@ -77,6 +77,15 @@ architecture rtl of bt_first_pass is
                                   (others => '0'), (others => '0'), '0', ENTRY_NONE_C, '0', 0,
                                   SLOT_NONE_C, ENTRY_NONE_C, '0');
   signal r, rin : reg_t := REG_INIT_C;
+  signal jq_room_r : std_logic := '1';  -- the join queue has room for a push in the next clock
+
+  function push_bit(p : std_logic) return natural is
+  begin
+    if p = '1' then
+      return 1;
+    end if;
+    return 0;
+  end function;
 
   signal lc_we    : std_logic;
   signal lc_waddr : natural range 0 to GMAX_C - 1;
@@ -130,12 +139,10 @@ begin
       v.pl     := ENTRY_NONE_C;
     end if;
 
-    -- room in the join queue, counting the push of the stage after this one
-    if r.jq_push = '1' then
-      room := to_integer(Jq_Level) + 1 < JQ_DEPTH_G;
-    else
-      room := to_integer(Jq_Level) < JQ_DEPTH_G;
-    end if;
+    -- room in the join queue for a push in the next clock, from a register (the level compare would
+    -- otherwise sit in front of the label logic): computed a clock ahead from the level then and that
+    -- clock's push, counting a push in this clock whether or not it comes (one entry conservative)
+    room := jq_room_r = '1';
 
     if s.gvalid = '1' then
       lab := (others => '0');
@@ -270,8 +277,15 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
+      -- the level can only grow by the push now leaving (pops only make room)
+      if to_integer(Jq_Level) + 1 + push_bit(r.jq_push) < JQ_DEPTH_G then
+        jq_room_r <= '1';
+      else
+        jq_room_r <= '0';
+      end if;
       if Rst = '1' then
         r <= REG_INIT_C;
+        jq_room_r <= '1';
       end if;
     end if;
   end process;
