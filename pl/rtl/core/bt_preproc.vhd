@@ -61,7 +61,6 @@ architecture rtl of bt_preproc is
     thr            : unsigned(7 downto 0);
     offs           : std_logic;
     row            : natural range 0 to 65535;
-    row_lt_max     : std_logic;  -- row < MAX_H_G, kept beside row (no compare at a line start)
     row_open       : std_logic;
     row_ok         : std_logic;
     g_cnt          : natural range 0 to GMAX_C;
@@ -74,8 +73,6 @@ architecture rtl of bt_preproc is
     held_w         : w3_t;
     held_g         : natural range 0 to GMAX_C - 1;
     held_g1        : natural range 0 to GMAX_C;  -- held_g + 1 (the next line-cache address, no adder there)
-    held_rd        : std_logic;  -- held_g1 is a group of the line cache
-    held_nv        : std_logic;  -- ... and one the row above has (held_g1 < prev_len)
     left_f         : std_logic;
     flags          : frame_flags_t;
     slot           : slot_t;
@@ -90,7 +87,7 @@ architecture rtl of bt_preproc is
     fv => '0', lv => '0', dv => '0', data => (others => '0'), keep => "000", fv_q => '0', lv_q => '0',
     in_frame => '0', tracked => '0', merged_pending => '0', thr => (others => '0'), offs => '0',
     row => 0, row_open => '0', row_ok => '0', g_cnt => 0, px_cnt => 0, ref_len => 0, have_ref => '0',
-    prev_len => 0, held => '0', held_f => "000", held_w => (others => (others => '0')), held_g => 0, held_g1 => 0, held_rd => '0', held_nv => '0', row_lt_max => '1',
+    prev_len => 0, held => '0', held_f => "000", held_w => (others => (others => '0')), held_g => 0, held_g1 => 0,
     left_f => '0', flags => FLAGS_NONE_C, slot => SLOT_NONE_C, info => FRAME_INFO_NONE_C,
     cyc_start => (others => '0'), cyc_last => (others => '0'), lc_preload => '0', lc_next_valid => '0');
 
@@ -143,7 +140,6 @@ begin
       v.thr      := Cfg_Threshold;
       v.offs     := Cfg_WeightOffs;
       v.row      := 0;
-      v.row_lt_max := '1';
       v.row_open := '0';
       v.have_ref := '0';
       v.prev_len := 0;
@@ -180,9 +176,7 @@ begin
       if r.row < 65535 then
         v.row := r.row + 1;
       end if;
-      if r.row >= MAX_H_G - 1 then
-        v.row_lt_max := '0';
-      end if;
+
     end if;
 
     if fend = '1' then
@@ -206,7 +200,7 @@ begin
       v.px_cnt   := 0;
       v.left_f   := '0';
       v.held     := '0';
-      if v.row_lt_max = '1' then
+      if v.row < MAX_H_G then
         v.row_ok := '1';
         rd_en    := '1';
         rd_addr  := 0;
@@ -258,17 +252,7 @@ begin
           v.held_w := w;
           v.held_g := v.g_cnt;
           v.g_cnt  := v.g_cnt + 1;
-          -- the next line-cache address and its two compares, ready for the emit (prev_len does not
-          -- change between this beat and that emit: it is set in the emit's own clock at the line end)
           v.held_g1 := v.g_cnt;
-          v.held_rd := '0';
-          v.held_nv := '0';
-          if v.g_cnt < GMAX_C then
-            v.held_rd := '1';
-          end if;
-          if v.g_cnt < v.prev_len then
-            v.held_nv := '1';
-          end if;
         end if;
       end if;
     end if;
@@ -289,10 +273,10 @@ begin
       if beat = '0' then
         v.held := '0';
       end if;
-      if r.held_rd = '1' then
+      if r.held_g + 1 < GMAX_C then
         rd_en   := '1';
         rd_addr := r.held_g1;
-        if r.held_nv = '1' then
+        if r.held_g + 1 < r.prev_len then
           v.lc_next_valid := '1';
         end if;
       end if;
