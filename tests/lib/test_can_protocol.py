@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: MIT
 """The C CAN codec (bt_can_proto) against the DBC with cantools, and against a second decoder here."""
 import math
+import struct
 
 import cantools
 import pytest
 from blobtrack import clib
 from blobtrack.rtl.ghdl import ROOT
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 DBC = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
@@ -219,12 +220,15 @@ def test_the_dbc_names_every_parameter_in_the_order_of_the_c_store():
 @given(param=st.integers(0, 20), index=st.integers(0, 5), cmd=st.sampled_from([10, 12]),
        value=st.one_of(st.floats(allow_nan=True, width=32), st.integers(-10, 70000).map(float),
                        st.integers(0, 2**32 - 1).map(float)))
+@example(param=2, index=0, cmd=10, value=16777217.0)  # not a float32: found by hypothesis once
 def test_any_parameter_over_can_takes_effect_or_changes_nothing(param, index, cmd, value):
     names = clib.param_names()
     if cmd == 12:
         if not (math.isfinite(value) and 0 <= value < 2**32):
             return
         value = float(int(value))
+    else:  # command 10 carries a float32: the value that arrives is the rounded one (2^24 + 1 -> 2^24)
+        value = struct.unpack("<f", struct.pack("<f", value))[0]
     cfg = fresh_config()
     before = snapshot(cfg)
     arity = {"roi": 4, "distortion_c": 2, "led_spacing": 2}
