@@ -88,6 +88,16 @@ class Pose:
                 "corrected": int(self.corrected), "time": self.time}
 
 
+def param_signals(cmd: int, number: int, index: int, value: float = 0.0) -> dict:
+    """The COMMAND signals of the parameter commands (docs/protocol.md): 10 sets a real value, 11 gets,
+    12 sets an integer value."""
+    if cmd == 10:
+        return {"cmd": 10, "set_param": number, "set_index": index, "set_value": value}
+    if cmd == 11:
+        return {"cmd": 11, "get_param": number, "get_index": index}
+    return {"cmd": 12, "seti_param": number, "seti_index": index, "seti_value": int(value)}
+
+
 def counter_gaps(counters: list[int]) -> int:
     """Pose frames lost between consecutive messages of one robot: gaps in the 5-bit counter."""
     return sum((b - a) % 32 - 1 for a, b in itertools.pairwise(counters))

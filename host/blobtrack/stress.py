@@ -120,14 +120,13 @@ GUARANTEE_IDLE = 0.80
 
 def guarantee_hblank(width: int) -> int:
     """Line blanking (clocks) of the throughput guarantee for rows of `width` pixels (3 a beat)."""
-    beats = -(-width // 3)
+    beats = runs_bound(width)  # a beat of 3 pixels; as many beats as a line can hold runs
     return math.ceil(beats * GUARANTEE_IDLE / (1 - GUARANTEE_IDLE) - 1e-9)
 
 
 def bounds(w: int) -> dict[str, int]:
     """docs/pl/core.md: runs a line can hold after the closing, and the worst-case sizes built from it."""
-    return {"runs_per_line": runs_bound(w), "labels_two_lines": 2 * runs_bound(w), "labels": labels_bound(w),
-            "join": join_bound(w)}
+    return {"runs_per_line": runs_bound(w), "labels": labels_bound(w), "join": join_bound(w)}
 
 
 def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
@@ -213,7 +212,7 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
                       join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb)
     b = bounds(width)
     load = "full load (a beat every clock, 1-clock blanking)" if hb == 1 else \
-        f"{hb} clocks of line blanking ({100 * hb / (-(-width // 3) + hb):.1f} % idle)"
+        f"{hb} clocks of line blanking ({100 * hb / (runs_bound(width) + hb):.1f} % idle)"
     click.echo(f"labels bound {b['labels']}, join-queue bound {b['join']}")
     click.echo(f"{width}x{height}, {engine}, {load}; "
                f"labels {rows[0]['labels_size']}, join queue {rows[0]['join_size']}; a line holds at most "
@@ -225,7 +224,7 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
         if find_idle and r["flagged"]:
             img = dict(FAMILIES[r["family"]](width, height))[r["image"]]
             hb = idle_needed(img, engine, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg)
-            beats = -(-width // 3)
+            beats = runs_bound(width)
             extra = (f"; exact from {hb} clocks of line blanking ({100 * hb / (beats + hb):.0f} % idle)" if hb >= 0
                      else "; not exact even at 4096 clocks of line blanking")
         click.echo(f"{r['image']:<18} {r['regions']:>7} {r['labels']:>7} {r['join']:>7} {r['finished']:>6}  "
@@ -292,7 +291,7 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
         path = out / f"structured-search-{w}x{h}.pgm"
         write_pgm(path, best)
     default_exact, default_st = exact_on(best, CoreSize(w, h))
-    return {"iterations": iterations, "hblank": hb, "idle": hb / (-(-w // 3) + hb),
+    return {"iterations": iterations, "hblank": hb, "idle": hb / (runs_bound(w) + hb),
             "start_occupancy": start, "occupancy": best_occ,
             "max_labels": best_st["max_labels"], "labels": best_st["labels"],
             "max_join_queue": best_st["max_join_queue"], "join_queue_depth": best_st["join_queue_depth"],

@@ -6,7 +6,18 @@ from __future__ import annotations
 
 import time
 
-from .link import ID_COMMAND, ID_FRAME, ID_REPLY, ID_TRACKER, Console, Exit, LinkError, load_dbc, open_bus
+from .link import (
+    ID_COMMAND,
+    ID_FRAME,
+    ID_REPLY,
+    ID_TRACKER,
+    Console,
+    Exit,
+    LinkError,
+    load_dbc,
+    open_bus,
+    param_signals,
+)
 
 ID_PARAM_REPLY = 0x082
 RESULTS = {0: "OK", 1: "unknown command", 2: "value out of range (nothing changed)", 3: "wrong length",
@@ -69,13 +80,8 @@ class CanTarget:
 
     def _param(self, cmd: int, number: int, index: int, value: float = 0.0) -> dict:
         """Command 10 (real value), 12 (integer value) or 11 (get); the reply with 'now' = the value."""
-        if cmd == 10:
-            sig = {"cmd": 10, "set_param": number, "set_index": index, "set_value": value}
-        elif cmd == 11:
-            sig = {"cmd": 11, "get_param": number, "get_index": index}
-        else:
-            sig = {"cmd": 12, "seti_param": number, "seti_index": index, "seti_value": int(value)}
-        (_, r), = self._send(sig, {ID_PARAM_REPLY}, lambda g: g[-1][1]["param_cmd"] == cmd
+        (_, r), = self._send(param_signals(cmd, number, index, value), {ID_PARAM_REPLY},
+                             lambda g: g[-1][1]["param_cmd"] == cmd
                              and g[-1][1]["param"] == number and g[-1][1]["index"] == index)[-1:]
         r["now"] = r["int_value"] if r["is_integer"] else r["value"]
         return r

@@ -6,6 +6,7 @@ import struct
 import cantools
 import pytest
 from blobtrack import clib
+from blobtrack.link import param_signals
 from blobtrack.rtl.ghdl import ROOT
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
@@ -186,13 +187,7 @@ INT_PARAMS = {"threshold", "weight", "min_count", "max_count", "roi", "line_widt
 
 
 def param_send(cfg, cmd, param, index, value=0.0):
-    if cmd == 10:
-        sig = {"cmd": 10, "set_param": param, "set_index": index, "set_value": value}
-    elif cmd == 11:
-        sig = {"cmd": 11, "get_param": param, "get_index": index}
-    else:
-        sig = {"cmd": 12, "seti_param": param, "seti_index": index, "seti_value": int(value)}
-    payload = DBC.encode_message("COMMAND", sig, strict=False)
+    payload = DBC.encode_message("COMMAND", param_signals(cmd, param, index, value), strict=False)
     rx = ffi.new("bt_can_frame *", {"id": 0x080, "dlc": len(payload)})
     for i, b in enumerate(payload):
         rx.data[i] = b
