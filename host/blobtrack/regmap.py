@@ -5,6 +5,7 @@
 """
 from __future__ import annotations
 
+import argparse
 import re
 import sys
 import tempfile
@@ -129,11 +130,15 @@ def outputs(reg_list, vhdl_dir: Path, c_dir: Path) -> dict[Path, str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
+    ap = argparse.ArgumentParser(prog="python -m blobtrack.regmap",
+                                 description="Generate the register map's VHDL, C, Python and Markdown "
+                                             "from its one source (`make regs`).")
+    ap.add_argument("--check", action="store_true", help="write nothing; exit 1 when a generated file is stale")
+    args = ap.parse_args(sys.argv[1:] if argv is None else argv)
     files = outputs(registers(), ROOT / "pl/rtl/axi", ROOT / "ps_baremetal/include")
     stale = []
     for path, text in files.items():
-        if "--check" in argv:
+        if args.check:
             if not path.exists() or path.read_text() != text:
                 stale.append(str(path.relative_to(ROOT)))
         else:

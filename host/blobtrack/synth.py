@@ -10,6 +10,7 @@ Figures and what they are:
 """
 from __future__ import annotations
 
+import argparse
 import json
 import re
 import subprocess
@@ -271,19 +272,30 @@ def markdown(reports: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(prog="python -m blobtrack.synth",
+                                 description="GHDL synthesis, Yosys synth_xilinx for the XC7Z020, the ECP5 "
+                                             "proxy (nextpnr, three seeds) and the report (build/synth/report.md).")
+    ap.add_argument("--smoke", action="store_true", help="two tiny configurations into build/synth-smoke (the test suite's run)")
+    ap.add_argument("--only", action="append", default=[], metavar="NAME[,NAME...]",
+                    help="only these configurations (the report then shows only them)")
+    ap.add_argument("--no-abc9", action="store_true", help="skip the abc9 timing-driven re-mapping")
+    ap.add_argument("--no-ecp5", action="store_true", help="skip the ECP5 place and route")
+    return ap.parse_args(argv)
+
+
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    configs = SMOKE if "--smoke" in argv else CONFIGS
-    only = [a.split("=", 1)[1] for a in argv if a.startswith("--only=")]
-    if only:  # --only=NAME[,NAME...]: a subset of the configurations (the report shows only them)
-        names = {n for o in only for n in o.split(",")}
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    configs = SMOKE if args.smoke else CONFIGS
+    if args.only:
+        names = {n for o in args.only for n in o.split(",") if n}
         unknown = names - {c.name for c in configs}
         if unknown:
             print(f"synth: unknown configuration(s) {', '.join(sorted(unknown))}; known: "
                   f"{', '.join(c.name for c in configs)}", file=sys.stderr)
             return 2
         configs = [c for c in configs if c.name in names]
-    out = build_dir() / ("synth-smoke" if "--smoke" in argv else "synth")
+    out = build_dir() / ("synth-smoke" if args.smoke else "synth")
     out.mkdir(parents=True, exist_ok=True)
     try:
         with ThreadPoolExecutor(max_workers=2) as ex:
@@ -291,7 +303,7 @@ def main(argv: list[str] | None = None) -> int:
     except SynthError as exc:
         print(f"synth: {exc}", file=sys.stderr)
         return 1
-    if "--no-abc9" not in argv:
+    if not args.no_abc9:
         def with_abc9(rc: tuple[dict, SynthConfig]) -> None:
             r, c = rc
             if c.top == "bt_core_top":
@@ -301,7 +313,7 @@ def main(argv: list[str] | None = None) -> int:
                     r["abc9_error"] = str(exc)[-300:]
         with ThreadPoolExecutor(max_workers=2) as ex:
             list(ex.map(with_abc9, zip(reports, configs)))
-    if "--smoke" not in argv and "--no-ecp5" not in argv:
+    if not args.smoke and not args.no_ecp5:
         for r, c in zip(reports, configs):
             if c.name in ECP5_CONFIGS:
                 try:

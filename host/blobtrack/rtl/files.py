@@ -31,4 +31,7 @@ TOP_FILES = [*AXI_FILES, *VIDEO_FILES, "pl/rtl/top/bt_zed_pl.vhd", "pl/rtl/top/b
 ALL_FILES = [*RTL_FILES, *TOP_FILES]
 
 if __name__ == "__main__":
+    import argparse
+    argparse.ArgumentParser(prog="python -m blobtrack.rtl.files",
+                            description="Print the RTL source files in compile order, one a line.").parse_args()
     print("\n".join(ALL_FILES))

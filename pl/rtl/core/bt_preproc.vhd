@@ -95,6 +95,13 @@ architecture rtl of bt_preproc is
   signal start_i : std_logic;
   signal rd_en_i : std_logic;
   signal rd_addr_i : natural range 0 to GMAX_C - 1;
+  -- compares of register fields, made one clock ahead on the next values (so they hold for the
+  -- register's value in every clock): the line-cache control then starts from flip-flops. Kept
+  -- outside the record: GHDL 2.0's synthesis of these fields as record members gave a netlist that
+  -- differs from the simulation (docs/synthesis.md)
+  signal held_rd_q  : std_logic := '1';  -- r.held_g1 < GMAX_C: the next group is in the line cache
+  signal held_nv_q  : std_logic := '0';  -- r.held_g1 < r.prev_len: ... and the row above has it
+  signal row_lt_q   : std_logic := '1';  -- r.row < MAX_H_G
 begin
   assert MAX_W_G >= 1 and MAX_W_G <= 65535 report "bt_preproc: MAX_W_G must be 1..65535" severity failure;
   assert MAX_H_G >= 1 and MAX_H_G <= 65535 report "bt_preproc: MAX_H_G must be 1..65535" severity failure;
@@ -200,7 +207,8 @@ begin
       v.px_cnt   := 0;
       v.left_f   := '0';
       v.held     := '0';
-      if v.row < MAX_H_G then
+      -- v.row is 0 after a frame start in this clock, else r.row (a line end is not in this clock)
+      if (fstart = '1' and Cfg_Enable = '1') or row_lt_q = '1' then
         v.row_ok := '1';
         rd_en    := '1';
         rd_addr  := 0;
@@ -273,10 +281,10 @@ begin
       if beat = '0' then
         v.held := '0';
       end if;
-      if r.held_g + 1 < GMAX_C then
+      if held_rd_q = '1' then
         rd_en   := '1';
         rd_addr := r.held_g1;
-        if r.held_g + 1 < r.prev_len then
+        if held_nv_q = '1' then
           v.lc_next_valid := '1';
         end if;
       end if;
@@ -306,8 +314,14 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
+      held_rd_q <= '1' when rin.held_g1 < GMAX_C else '0';
+      held_nv_q <= '1' when rin.held_g1 < rin.prev_len else '0';
+      row_lt_q  <= '1' when rin.row < MAX_H_G else '0';
       if Rst = '1' then
         r <= REG_INIT_C;
+        held_rd_q <= '1';
+        held_nv_q <= '0';
+        row_lt_q  <= '1';
       end if;
     end if;
   end process;
