@@ -85,6 +85,8 @@ architecture rtl of bt_core is
   signal frame_start, track : std_logic;
   signal lc_rden, lc_preload, lc_nextvalid : std_logic;
   signal lc_rdaddr : natural range 0 to GMAX_C - 1;
+  signal lc_rdnext : std_logic;
+  signal lc_nextaddr : natural range 0 to GMAX_C;
   signal pool_valid, pool_pop : std_logic;
   signal pool_label : label_t;
   signal pool_inuse : unsigned(15 downto 0);
@@ -133,12 +135,13 @@ begin
               In_DataValid => In_DataValid, In_Data => In_Data, In_Keep => In_Keep,
               Cfg_Enable => Cfg_Enable, Cfg_Threshold => Cfg_Threshold, Cfg_WeightOffs => Cfg_WeightOffs,
               In_Cycle => In_Cycle, Out_FrameStart => frame_start, In_Track => track, Lc_RdEn => lc_rden,
-              Lc_RdAddr => lc_rdaddr, Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Out_Slot => slot1,
-              Out_Info => info1);
+              Lc_RdAddr => lc_rdaddr, Lc_RdNext => lc_rdnext, Lc_NextAddr => lc_nextaddr, Lc_Preload => lc_preload,
+              Lc_NextValid => lc_nextvalid, Out_Slot => slot1, Out_Info => info1);
 
   u_first_pass : entity work.bt_first_pass
     generic map (MAX_W_G => MAX_W_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G)
     port map (Clk => Clk, Rst => Rst, In_Slot => slot1, Lc_RdEn => lc_rden, Lc_RdAddr => lc_rdaddr,
+              Lc_RdNext => lc_rdnext, Lc_NextAddr => lc_nextaddr,
               Lc_Preload => lc_preload, Lc_NextValid => lc_nextvalid, Pool_Valid => pool_valid,
               Pool_Label => pool_label, Pool_Pop => pool_pop, Jq_Level => jq_level, Jq_Push => jq_push,
               Jq_Data => jq_din, Out_Slot => slot2);

@@ -32,6 +32,8 @@ entity bt_first_pass is
     In_Slot      : in  slot_t;
     Lc_RdEn      : in  std_logic;
     Lc_RdAddr    : in  natural range 0 to (MAX_W_G + 2) / 3 - 1;
+    Lc_RdNext    : in  std_logic;  -- Lc_RdAddr is Lc_NextAddr (a register of bt_preproc), else 0
+    Lc_NextAddr  : in  natural range 0 to (MAX_W_G + 2) / 3;
     Lc_Preload   : in  std_logic;
     Lc_NextValid : in  std_logic;
     -- free-label pool (head valid combinationally, pop in the same clock)
@@ -264,11 +266,19 @@ begin
     v.q_preload := Lc_Preload;
     v.rd_en     := Lc_RdEn;
     v.rd_addr   := Lc_RdAddr;
+    -- the read of this clock is of the group just labelled: compared on the address's register
+    -- source and on 0, not on the address itself (whose decode in bt_preproc comes first)
     v.byp := '0';
-    if Lc_RdEn = '1' and s.gvalid = '1' and Lc_RdAddr = to_integer(s.g(GB_C - 1 downto 0)) then
-      v.byp   := '1';
-      v.byp_e := lc_e;
+    if Lc_RdEn = '1' and s.gvalid = '1' then
+      if Lc_RdNext = '1' then
+        if Lc_NextAddr = to_integer(s.g(GB_C - 1 downto 0)) then
+          v.byp := '1';
+        end if;
+      elsif s.g(GB_C - 1 downto 0) = 0 then
+        v.byp := '1';
+      end if;
     end if;
+    v.byp_e := lc_e;  -- used only with byp
     pop_i <= pop;
     rin <= v;
   end process;

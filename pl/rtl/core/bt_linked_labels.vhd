@@ -84,6 +84,15 @@ architecture rtl of bt_linked_labels is
            & std_logic_vector(w.prv(LW_C - 1 downto 0)) & std_logic_vector(w.nxt(LW_C - 1 downto 0));
   end function;
 
+  -- a master's word b is kept before a: b finished and a not, else the larger subset
+  function keeps_b(a, b : word_t) return std_logic is
+  begin
+    if (b.fin = '1' and a.fin = '0') or (a.fin = b.fin and a.size < b.size) then
+      return '1';
+    end if;
+    return '0';
+  end function;
+
   function sat_add(a, b : unsigned(SW_C - 1 downto 0)) return unsigned is
     variable t : unsigned(SW_C downto 0);
   begin
@@ -142,6 +151,11 @@ architecture rtl of bt_linked_labels is
     f_on_b     : std_logic;   -- the finished label's word was read through port B
     pend_cmd   : mcmd_t;      -- a store command held back to the wait clock
     pend_lab   : label_t;
+    -- compares made when their operands are registered, for the states after (timing)
+    prv_is_m   : std_logic;   -- ef.prv = m: the finished child follows its master
+    ef_last    : std_logic;   -- ef.nxt = 0: ... and is the last element
+    jh_new     : std_logic;   -- the join-queue head is a new-label notice (b = 0)
+    fh_end     : std_logic;   -- the finished-queue head is a frame's end marker (0)
   end record;
   constant REG_INIT_C : reg_t := (
     state => STARTUP_S, ja => (others => '0'), jb => (others => '0'), f => (others => '0'),
@@ -149,11 +163,15 @@ architecture rtl of bt_linked_labels is
     em => WORD_NONE_C, en => WORD_NONE_C, m => (others => '0'), fm => '0', c => (others => '0'),
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
-    f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'));
+    f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
+    jh_new => '0', fh_end => '0');
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
   signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
   signal q_hold   : std_logic;  -- the read registers keep their words for the next state
+  -- checkMasterFlags' choice (B's master is kept) for the words in a_q / b_q, compared on the RAM's
+  -- outputs beside the read registers (the compare would otherwise come before the RAM address)
+  signal swap_q   : std_logic := '0';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -231,7 +249,7 @@ begin
         v.ja := na;
         v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
         v.state := CHECK_JOIN_S;
-        if free and unsigned(jq_d(LW_C - 1 downto 0)) = 0 then
+        if free and r.jh_new = '1' then
           -- a new label is in no subset yet: no other access of this clock can touch it
           if awe = '0' then
             aa := na; awe := '1';
@@ -240,7 +258,7 @@ begin
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and fq_v = '1' and fq_l /= 0 and bwe = '0' then
+            if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               fpop := '1';
               v.f := fq_l;
               ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
@@ -260,7 +278,7 @@ begin
         fpop := '1';
         v.f := fq_l;
         v.state := GET_FINISHED_S;
-        if free and fq_l /= 0 then
+        if free and r.fh_end = '0' then
           -- the store leaves in the wait clock (with DS_RD_REG_G), else checkFinished issues it
           if awe = '0' and bwe = '0' then
             aa := fq_l; v.rd_wait := WAIT_C;
@@ -338,7 +356,7 @@ begin
         v.pend_cmd := MC_NONE_S;
         v.pend_lab := (others => '0');
         -- a finished child: its previous element is read now, for closeGap two clocks later
-        if r.state = CHECK_MASTER_FIN_S and r.ef.prv /= r.m then
+        if r.state = CHECK_MASTER_FIN_S and r.prv_is_m = '0' then
           aa := r.ef.prv;
         end if;
 
@@ -387,7 +405,7 @@ begin
     elsif r.state = CHECK_MASTER_FLAGS_S then
         -- e1, e2: the masters; a finished master is kept (A), the other joins it (B); between two
         -- masters alike the larger subset is kept, so that the shorter list is walked
-        if (e2.fin = '1' and e1.fin = '0') or (e1.fin = e2.fin and e1.size < e2.size) then
+        if (DS_RD_REG_G and swap_q = '1') or (not DS_RD_REG_G and keeps_b(e1, e2) = '1') then
           v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
         else
           v.ea := e1; v.eb := e2;
@@ -497,6 +515,14 @@ begin
           e1 := e2;
         end if;
         v.ef := e1;
+        v.prv_is_m := '0';
+        if e1.prv = e1.mst then
+          v.prv_is_m := '1';
+        end if;
+        v.ef_last := '0';
+        if e1.nxt = 0 then
+          v.ef_last := '1';
+        end if;
         if not DS_RD_REG_G then
           v.pend_cmd := MC_NONE_S;  -- a dispatch's store of this label, without a wait clock to leave in
           v.pend_lab := (others => '0');
@@ -525,18 +551,18 @@ begin
         if e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
         end if;
-        if not DS_RD_REG_G and r.ef.prv /= r.m then
+        if not DS_RD_REG_G and r.prv_is_m = '0' then
           rd_a(r.ef.prv);
         end if;
         v.state := CLOSE_GAP_S;  -- (with the read register, the previous element was read in the wait clock)
 
     elsif r.state = CLOSE_GAP_S then
-        if r.ef.prv = r.m then
+        if r.prv_is_m = '1' then
           ep := r.em;
         else
           ep := e1;
         end if;
-        if r.fm = '1' and r.ef.prv = r.m and r.ef.nxt = 0 then
+        if r.fm = '1' and r.prv_is_m = '1' and r.ef_last = '1' then
           -- the last child of a finished master: the region is complete
           command(MC_MERGE_SEND_S, r.m);
           free_label(r.f);
@@ -545,7 +571,7 @@ begin
           dispatch;
         else
           wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size));
-          if r.ef.nxt /= 0 then
+          if r.ef_last = '0' then
             wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
           end if;
           if r.fm = '1' then
@@ -630,11 +656,19 @@ begin
     if r.jh_v = '0' or jpop = '1' then
       v.jh_v := Jq_Valid;
       v.jh_d := Jq_Data;
+      v.jh_new := '0';
+      if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
+        v.jh_new := '1';
+      end if;
       jq_pop_i <= Jq_Valid;
     end if;
     if r.fh_v = '0' or fpop = '1' then
       v.fh_v := Fq_Valid;
       v.fh_l := Fq_Label;
+      v.fh_end := '0';
+      if Fq_Label = 0 then
+        v.fh_end := '1';
+      end if;
       fq_pop_i <= Fq_Valid;
     end if;
     cmd_i <= cmd;
@@ -666,6 +700,7 @@ begin
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
+        swap_q <= keeps_b(unpack(a_rd), unpack(b_rd));
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;

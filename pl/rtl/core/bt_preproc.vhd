@@ -40,6 +40,10 @@ entity bt_preproc is
     -- line-cache read (address valid this clock, data one clock later with Out_Slot)
     Lc_RdEn        : out std_logic;
     Lc_RdAddr      : out natural range 0 to (MAX_W_G + 2) / 3 - 1;
+    -- the address's two sources, for a consumer's compare (timing): with Lc_RdNext the address is
+    -- Lc_NextAddr (a register), else 0
+    Lc_RdNext      : out std_logic;
+    Lc_NextAddr    : out natural range 0 to (MAX_W_G + 2) / 3;
     Lc_Preload     : out std_logic;  -- registered: the data now on the RAM is group 0 of the row above
     Lc_NextValid   : out std_logic;  -- registered: the data belongs to group g+1 of the row above
     Out_Slot       : out slot_t;
@@ -95,6 +99,7 @@ architecture rtl of bt_preproc is
   signal start_i : std_logic;
   signal rd_en_i : std_logic;
   signal rd_addr_i : natural range 0 to GMAX_C - 1;
+  signal rd_next_i : std_logic;
   -- compares of register fields, made one clock ahead on the next values (so they hold for the
   -- register's value in every clock): the line-cache control then starts from flip-flops. Kept
   -- outside the record: GHDL 2.0's synthesis of these fields as record members gave a netlist that
@@ -137,6 +142,7 @@ begin
     right_f := '0';
     rd_en  := '0';
     rd_addr := 0;
+    rd_next_i <= '0';
     v.lc_preload := '0';
     v.lc_next_valid := '0';
     start_i <= '0';
@@ -284,6 +290,7 @@ begin
       if held_rd_q = '1' then
         rd_en   := '1';
         rd_addr := r.held_g1;
+        rd_next_i <= '1';
         if held_nv_q = '1' then
           v.lc_next_valid := '1';
         end if;
@@ -329,6 +336,8 @@ begin
   Out_FrameStart <= start_i;
   Lc_RdEn        <= rd_en_i;
   Lc_RdAddr      <= rd_addr_i;
+  Lc_RdNext      <= rd_next_i;
+  Lc_NextAddr    <= r.held_g1;
   Lc_Preload     <= r.lc_preload;
   Lc_NextValid   <= r.lc_next_valid;
   Out_Slot       <= r.slot;
