@@ -2,7 +2,7 @@
 """Structured worst cases (blobtrack.stress, issue 15) on the default build, sized by the worst-case
 bounds: at full load every frame is exact or flagged, never silently wrong, and every family but the
 dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
-docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~5.8 clocks);
+docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~4.9 clocks);
 and the throughput guarantee: with its line blanking every family is exact, within the bounds, and a
 quarter less blanking is not enough for its worst family."""
 import math
@@ -11,7 +11,7 @@ import pytest
 from blobtrack.rtl.ghdl import join_bound, labels_bound
 from blobtrack.stress import FAMILIES, guarantee_hblank, run_stress
 
-C_J = 5.8  # clocks per join of a singleton into a set (docs/pl/core.md)
+C_J = 4.9  # clocks per join of a singleton into a set (docs/pl/core.md)
 SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text")
 
 
@@ -35,7 +35,7 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
 
 def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
     hb = guarantee_hblank(1023)
-    assert hb == 4 * 341  # 80 % of the clocks idle
+    assert hb == 1283  # 79 % of the clocks idle: 341 beats and 1283 idle clocks a row
     rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r

@@ -156,6 +156,8 @@ architecture rtl of bt_linked_labels is
     ef_last    : std_logic;   -- ef.nxt = 0: ... and is the last element
     jh_new     : std_logic;   -- the join-queue head is a new-label notice (b = 0)
     fh_end     : std_logic;   -- the finished-queue head is a frame's end marker (0)
+    fast_join  : std_logic;   -- two masters, the one to join (B) alone, the kept one (A) with a child
+                              -- whose word was read beside the hold (see checkMasters)
   end record;
   constant REG_INIT_C : reg_t := (
     state => STARTUP_S, ja => (others => '0'), jb => (others => '0'), f => (others => '0'),
@@ -164,7 +166,7 @@ architecture rtl of bt_linked_labels is
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
-    jh_new => '0', fh_end => '0');
+    jh_new => '0', fh_end => '0', fast_join => '0');
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
   signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
@@ -380,6 +382,7 @@ begin
         end if;
 
     elsif r.state = CHECK_MASTERS_S then
+        v.fast_join := '0';
         if e1.mst = e2.mst then
           dispatch;  -- already in one subset
         elsif e1.mst = r.ja and e1.nxt = 0 and e2.mst = r.jb and e2.nxt = 0 then
@@ -394,6 +397,20 @@ begin
           v.ma := r.ja;
           v.mb := r.jb;
           v.state := CHECK_MASTER_FLAGS_S;
+          -- the kept master's first child (swap_q already tells which master is kept) is read now
+          -- through port B; when B is alone, checkMasterFlags writes both masters and
+          -- correctLastChild finds that word in b_q (one clock less than writing B after A)
+          if swap_q = '1' then
+            rd_b_early(e2.nxt);
+            if e1.nxt = 0 then
+              v.fast_join := '1';
+            end if;
+          else
+            rd_b_early(e1.nxt);
+            if e2.nxt = 0 then
+              v.fast_join := '1';
+            end if;
+          end if;
         else
           rd_a(e1.mst);
           rd_b(e2.mst);
@@ -418,6 +435,14 @@ begin
             rd_b_early(v.eb.nxt);
           end if;
           v.state := JOIN_FIN_MASTERS_S;
+        elsif DS_RD_REG_G and r.fast_join = '1' then
+          -- B alone into A: A's master word, B's word behind it; A's old first child (its word read
+          -- by checkMasters, in b_q next clock) points back to B in correctLastChild
+          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
+          wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
+          v.buf_child := v.ea.nxt;
+          v.last_b := v.mb;
+          v.state := CORRECT_LAST_CHILD_S;
         else
           wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
           if not DS_RD_REG_G then
