@@ -174,6 +174,8 @@ architecture rtl of bt_linked_labels is
   -- checkMasterFlags' choice (B's master is kept) for the words in a_q / b_q, compared on the RAM's
   -- outputs beside the read registers (the compare would otherwise come before the RAM address)
   signal swap_q   : std_logic := '0';
+  -- likewise: both words finished, and each word's next pointer 0
+  signal fin2_q, a_last_q, b_last_q : std_logic := '0';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -232,6 +234,7 @@ begin
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
     variable hold : std_logic;
+    variable sw, fin2, b_alone : std_logic;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -385,7 +388,8 @@ begin
         v.fast_join := '0';
         if e1.mst = e2.mst then
           dispatch;  -- already in one subset
-        elsif e1.mst = r.ja and e1.nxt = 0 and e2.mst = r.jb and e2.nxt = 0 then
+        elsif e1.mst = r.ja and e2.mst = r.jb and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1')
+                                                   or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
           -- two subsets of one element each (figure 3.9)
           wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
           wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
@@ -402,14 +406,10 @@ begin
           -- correctLastChild finds that word in b_q (one clock less than writing B after A)
           if swap_q = '1' then
             rd_b_early(e2.nxt);
-            if e1.nxt = 0 then
-              v.fast_join := '1';
-            end if;
+            v.fast_join := a_last_q;
           else
             rd_b_early(e1.nxt);
-            if e2.nxt = 0 then
-              v.fast_join := '1';
-            end if;
+            v.fast_join := b_last_q;
           end if;
         else
           rd_a(e1.mst);
@@ -421,15 +421,26 @@ begin
 
     elsif r.state = CHECK_MASTER_FLAGS_S then
         -- e1, e2: the masters; a finished master is kept (A), the other joins it (B); between two
-        -- masters alike the larger subset is kept, so that the shorter list is walked
-        if (DS_RD_REG_G and swap_q = '1') or (not DS_RD_REG_G and keeps_b(e1, e2) = '1') then
+        -- masters alike the larger subset is kept, so that the shorter list is walked (with the read
+        -- register, these decisions come from flags compared beside it: swap_q, fin2_q, *_last_q)
+        if DS_RD_REG_G then
+          sw := swap_q; fin2 := fin2_q;
+          if swap_q = '1' then b_alone := a_last_q; else b_alone := b_last_q; end if;
+        else
+          sw := keeps_b(e1, e2); fin2 := e1.fin and e2.fin;
+          b_alone := '0';
+          if (sw = '1' and e1.nxt = 0) or (sw = '0' and e2.nxt = 0) then
+            b_alone := '1';
+          end if;
+        end if;
+        if sw = '1' then
           v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
         else
           v.ea := e1; v.eb := e2;
         end if;
         -- the first element to walk (B's first child, else A's) is read now for the state after next
         -- (without the read register the next state reads it)
-        if e1.fin = '1' and e2.fin = '1' then
+        if fin2 = '1' then
           command(MC_STORE_A_S, v.mb);   -- B's features into buffer A
           if DS_RD_REG_G then
             rd_b_early(v.eb.nxt);
@@ -447,7 +458,7 @@ begin
           wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
           if not DS_RD_REG_G then
             null;
-          elsif v.eb.nxt /= 0 then
+          elsif b_alone = '0' then
             rd_b_early(v.eb.nxt);
           else
             rd_b_early(v.ea.nxt);
@@ -726,6 +737,9 @@ begin
         a_q <= a_rd;
         b_q <= b_rd;
         swap_q <= keeps_b(unpack(a_rd), unpack(b_rd));
+        fin2_q <= unpack(a_rd).fin and unpack(b_rd).fin;
+        a_last_q <= '1' when unpack(a_rd).nxt = 0 else '0';
+        b_last_q <= '1' when unpack(b_rd).nxt = 0 else '0';
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
