@@ -428,10 +428,7 @@ begin
           if swap_q = '1' then b_alone := a_last_q; else b_alone := b_last_q; end if;
         else
           sw := keeps_b(e1, e2); fin2 := e1.fin and e2.fin;
-          b_alone := '0';
-          if (sw = '1' and e1.nxt = 0) or (sw = '0' and e2.nxt = 0) then
-            b_alone := '1';
-          end if;
+          b_alone := '0';  -- (only the read-register build reads the element to walk here)
         end if;
         if sw = '1' then
           v.ma := r.mb; v.ea := e2; v.mb := r.ma; v.eb := e1;
@@ -446,25 +443,25 @@ begin
             rd_b_early(v.eb.nxt);
           end if;
           v.state := JOIN_FIN_MASTERS_S;
-        elsif DS_RD_REG_G and r.fast_join = '1' then
-          -- B alone into A: A's master word, B's word behind it; A's old first child (its word read
-          -- by checkMasters, in b_q next clock) points back to B in correctLastChild
-          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
-          wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
-          v.buf_child := v.ea.nxt;
-          v.last_b := v.mb;
-          v.state := CORRECT_LAST_CHILD_S;
         else
           wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
-          if not DS_RD_REG_G then
-            null;
-          elsif b_alone = '0' then
-            rd_b_early(v.eb.nxt);
-          else
-            rd_b_early(v.ea.nxt);
-          end if;
           v.buf_child := v.ea.nxt;
-          v.state := CORRECT_MASTERS_S;
+          if DS_RD_REG_G and r.fast_join = '1' then
+            -- B alone into A: B's word behind A's master word in the same clock; A's old first child
+            -- (its word read by checkMasters, in b_q next clock) points back to B in correctLastChild
+            wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
+            v.last_b := v.mb;
+            v.state := CORRECT_LAST_CHILD_S;
+          else
+            if not DS_RD_REG_G then
+              null;
+            elsif b_alone = '0' then
+              rd_b_early(v.eb.nxt);
+            else
+              rd_b_early(v.ea.nxt);
+            end if;
+            v.state := CORRECT_MASTERS_S;
+          end if;
         end if;
 
     elsif r.state = CORRECT_MASTERS_S then

@@ -189,7 +189,6 @@ begin
       if r.row < 65535 then
         v.row := r.row + 1;
       end if;
-
     end if;
 
     if fend = '1' then
