@@ -445,8 +445,14 @@ begin
       m := mst(e);
       assert m /= 0 and in_ds(m) report "bt_tb_core: label " & integer'image(e) & " has master "
         & integer'image(m) & " outside the set (" & ctx & ")" severity failure;
-      if prv(e) = 0 then
-        assert m = e report "bt_tb_core: first element " & integer'image(e) & " is not its own master (" & ctx & ")"
+      if m = e then
+        -- a master's previous field: 0, or its accumulator (a finished label out of every list, in use,
+        -- beside a master that is not finished)
+        assert prv(e) = 0 or (in_use(prv(e)) and not in_ds(prv(e)) and not fin(e))
+          report "bt_tb_core: master " & integer'image(e) & " has a bad accumulator " & integer'image(prv(e))
+                 & " (" & ctx & ")" severity failure;
+      elsif prv(e) = 0 then
+        assert false report "bt_tb_core: first element " & integer'image(e) & " is not its own master (" & ctx & ")"
           severity failure;
       else
         assert in_ds(prv(e)) and nxt(prv(e)) = e and mst(prv(e)) = m
@@ -467,7 +473,7 @@ begin
     begin
       for i in 1 to LABELS loop
         check_elem(i, ctx);
-        if in_ds(i) and prv(i) = 0 then
+        if in_ds(i) and mst(i) = i then
           -- walk the list: acyclic and bounded
           e := i; n := 0;
           while e /= 0 loop
@@ -514,6 +520,9 @@ begin
         if to_integer(dbg.a_mst) = to_integer(dbg.a_addr) and dbg.a_prv = 0 and dbg.a_nxt = 0 and dbg.a_fin = '0' then
           in_ds(to_integer(dbg.a_addr)) := true;  -- a new subset
         end if;
+        if to_integer(dbg.a_mst) = to_integer(dbg.a_addr) and dbg.a_prv /= 0 then
+          in_ds(to_integer(dbg.a_prv)) := false;  -- the master's accumulator has left the lists
+        end if;
         touch_list(n_touched) := to_integer(dbg.a_addr);
         n_touched := n_touched + 1;
       end if;
@@ -524,6 +533,9 @@ begin
         fin(to_integer(dbg.b_addr)) := dbg.b_fin = '1';
         if to_integer(dbg.b_mst) = to_integer(dbg.b_addr) and dbg.b_prv = 0 and dbg.b_nxt = 0 and dbg.b_fin = '0' then
           in_ds(to_integer(dbg.b_addr)) := true;  -- a new subset, written through port B
+        end if;
+        if to_integer(dbg.b_mst) = to_integer(dbg.b_addr) and dbg.b_prv /= 0 then
+          in_ds(to_integer(dbg.b_prv)) := false;
         end if;
         touch_list(n_touched) := to_integer(dbg.b_addr);
         n_touched := n_touched + 1;

@@ -176,6 +176,17 @@ architecture rtl of bt_linked_labels is
   signal swap_q   : std_logic := '0';
   -- likewise: both words finished, and each word's next pointer 0
   signal fin2_q, a_last_q, b_last_q : std_logic := '0';
+  signal a_acc0_q, b_acc0_q : std_logic := '1';  -- the word's previous field is 0 (a master: no accumulator)
+  -- with the read register, a finished child that leaves its subset while the master still grows
+  -- becomes the master's accumulator (the master's previous field, otherwise 0, points to it; later
+  -- such children are merged into it; it is merged into the master when that finishes), instead of
+  -- becoming the master itself (the thesis' master exchange walks the whole list)
+  constant ACC_C : boolean := DS_RD_REG_G;
+  -- the accumulators' registers, beside the record (see docs/synthesis.md: GHDL 2.0's synthesis)
+  signal acc_pend_r, acc_pend_n : std_logic := '0';  -- a union left an accumulator to merge (src into dst)
+  signal acc_src_r, acc_src_n, acc_dst_r, acc_dst_n : label_t := (others => '0');
+  signal acc_send_r, acc_send_n : std_logic := '0';  -- ... and the merged record leaves as a region
+  signal m_acc0_r, m_acc0_n : std_logic := '1';      -- the finished child's master has no accumulator
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -235,6 +246,10 @@ begin
     variable fq_l : label_t;
     variable hold : std_logic;
     variable sw, fin2, b_alone : std_logic;
+    variable acc_a, acc_b, acc0 : std_logic;
+    variable acc_n : label_t;
+    variable acc_pend_v, acc_send_v, m_acc0_v : std_logic;
+    variable acc_src_v, acc_dst_v : label_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -300,6 +315,17 @@ begin
       end if;
     end procedure;
 
+    -- the end of a union: an accumulator left to merge first, else the next operation
+    procedure union_done is
+    begin
+      if acc_pend_v = '1' then  -- (v: checkMasterFlags may have set it in this clock)
+        acc_pend_v := '0';
+        v.state := ACC_STORE_A_S;
+      else
+        dispatch;
+      end if;
+    end procedure;
+
     procedure rd_a(addr : label_t) is
     begin
       aa := addr; v.rd_wait := WAIT_C;
@@ -340,6 +366,8 @@ begin
     -- read the queue heads here, so that they are in the sensitivity list of this process
     jq_v := r.jh_v; jq_d := r.jh_d; fq_v := r.fh_v; fq_l := r.fh_l;
     v := r;
+    acc_pend_v := acc_pend_r; acc_send_v := acc_send_r; m_acc0_v := m_acc0_r;
+    acc_src_v := acc_src_r; acc_dst_v := acc_dst_r;
     aa := (others => '0'); ba := (others => '0');
     awe := '0'; bwe := '0';
     aw := WORD_NONE_C; bw := WORD_NONE_C;
@@ -388,7 +416,8 @@ begin
         v.fast_join := '0';
         if e1.mst = e2.mst then
           dispatch;  -- already in one subset
-        elsif e1.mst = r.ja and e2.mst = r.jb and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1')
+        elsif e1.mst = r.ja and e2.mst = r.jb and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1'
+                                                    and a_acc0_q = '1' and b_acc0_q = '1')
                                                    or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
           -- two subsets of one element each (figure 3.9)
           wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
@@ -444,7 +473,28 @@ begin
           end if;
           v.state := JOIN_FIN_MASTERS_S;
         else
-          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
+          -- the union's accumulator: A's, else B's when A still grows; two of them (or B's beside a
+          -- finished A) are merged once the lists are joined (acc_pend)
+          acc_n := (others => '0');
+          if ACC_C then
+            if sw = '1' then acc_a := b_acc0_q; acc_b := a_acc0_q; else acc_a := a_acc0_q; acc_b := b_acc0_q; end if;
+            if acc_b = '1' then
+              acc_n := v.ea.prv;
+            elsif acc_a = '1' and v.ea.fin = '0' then
+              acc_n := v.eb.prv;
+            else
+              acc_n := v.ea.prv;
+              acc_pend_v := '1';
+              acc_src_v := v.eb.prv;
+              acc_send_v := '0';
+              if v.ea.fin = '1' then
+                acc_dst_v := v.ma;
+              else
+                acc_dst_v := v.ea.prv;
+              end if;
+            end if;
+          end if;
+          wr_a(v.ma, mk(v.mb, acc_n, v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
           v.buf_child := v.ea.nxt;
           if DS_RD_REG_G and r.fast_join = '1' then
             -- B alone into A: B's word behind A's master word in the same clock; A's old first child
@@ -452,6 +502,9 @@ begin
             wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
             v.last_b := v.mb;
             v.state := CORRECT_LAST_CHILD_S;
+            if (sw = '1' and b_last_q = '1') or (sw = '0' and a_last_q = '1') then
+              union_done;  -- A was alone too (both kept an accumulator, so figure 3.9 did not apply)
+            end if;
           else
             if not DS_RD_REG_G then
               null;
@@ -483,7 +536,7 @@ begin
             end if;
             v.state := CORRECT_LAST_CHILD_S;
           else
-            dispatch;
+            union_done;
           end if;
         end if;
 
@@ -519,13 +572,13 @@ begin
             v.last_b := r.c;
             v.state := CORRECT_LAST_CHILD_S;
           else
-            dispatch;
+            union_done;
           end if;
         end if;
 
     elsif r.state = CORRECT_LAST_CHILD_S then
         wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin, e2.size));
-        dispatch;
+        union_done;
 
       -- ---------------------------------------------------------- finished labels
     elsif r.state = GET_FINISHED_S then
@@ -560,13 +613,31 @@ begin
           v.pend_cmd := MC_NONE_S;  -- a dispatch's store of this label, without a wait clock to leave in
           v.pend_lab := (others => '0');
         end if;
+        -- the finished label's word has no accumulator (a master's previous field)
+        if r.f_on_b = '1' then acc0 := b_acc0_q; else acc0 := a_acc0_q; end if;
+        if not ACC_C then
+          acc0 := '1';
+        end if;
         if e1.mst = r.f and e1.nxt = 0 then
-          command(MC_SEND_S, r.f);       -- a region of one label: done
-          free_label(r.f);
-          dispatch;
+          if acc0 = '1' then
+            command(MC_SEND_S, r.f);       -- a region of one label: done
+            free_label(r.f);
+            dispatch;
+          else
+            -- its accumulator joins it (buffer A holds the label's record) and the region leaves
+            command(MC_STORE_B_S, e1.prv);
+            acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '1';
+            v.state := ACC_MERGE_S;
+          end if;
         elsif e1.mst = r.f then
-          wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1', e1.size));  -- the master finishes first
-          dispatch;
+          wr_a(r.f, mk(e1.nxt, (others => '0'), e1.mst, '1', e1.size));  -- the master finishes first
+          if acc0 = '1' then
+            dispatch;
+          else
+            command(MC_STORE_B_S, e1.prv);  -- ... and takes its accumulator's features
+            acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '0';
+            v.state := ACC_MERGE_S;
+          end if;
         else
           if not DS_RD_REG_G then
             command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
@@ -581,8 +652,14 @@ begin
         v.em := e1;
         v.en := e2;
         v.fm := e1.fin;
+        m_acc0_v := '1';
+        if ACC_C then
+          m_acc0_v := a_acc0_q;  -- e1 is the master's word
+        end if;
         if e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
+        elsif ACC_C and a_acc0_q = '0' then
+          command(MC_STORE_B_S, e1.prv);  -- the accumulator, merged with the child in closeGap
         end if;
         if not DS_RD_REG_G and r.prv_is_m = '0' then
           rd_a(r.ef.prv);
@@ -603,6 +680,11 @@ begin
           v.rel2 := r.m;
           dispatch;
         else
+          -- a child that leaves a growing master without accumulator becomes it: when the master is
+          -- its previous element, that write sets the pointer too
+          if ACC_C and r.fm = '0' and m_acc0_r = '1' and r.prv_is_m = '1' then
+            ep.prv := r.f;
+          end if;
           wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size));
           if r.ef_last = '0' then
             wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
@@ -611,6 +693,14 @@ begin
             command(MC_MERGE_S, r.m);    -- shrink (figure 3.6)
             free_label(r.f);
             dispatch;
+          elsif ACC_C and m_acc0_r = '0' then
+            command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
+            free_label(r.f);
+            dispatch;
+          elsif ACC_C and r.prv_is_m = '1' then
+            dispatch;                    -- the child is the accumulator now
+          elsif ACC_C then
+            v.state := ACC_SET_S;        -- the master's pointer to its new accumulator
           else
             v.state := CLEAR_ELEMENT_S;  -- master exchange (figures 3.12, 3.13)
           end if;
@@ -633,6 +723,31 @@ begin
         else
           dispatch;
         end if;
+
+      -- ---------------------------------------------------------- accumulators
+    elsif r.state = ACC_SET_S then
+        wr_a(r.m, mk(r.em.nxt, r.f, r.m, r.em.fin, r.em.size));
+        dispatch;
+
+    elsif r.state = ACC_STORE_A_S then
+        command(MC_STORE_A_S, acc_src_r);
+        v.state := ACC_STORE_B_S;
+
+    elsif r.state = ACC_STORE_B_S then
+        command(MC_STORE_B_S, acc_dst_r);
+        v.state := ACC_MERGE_S;
+
+    elsif r.state = ACC_MERGE_S then
+        if acc_send_r = '1' then
+          command(MC_MERGE_SEND_S, acc_dst_r);  -- a master alone with its accumulator: the region
+          free_label(acc_dst_r);
+          v.rel2_v := '1';
+          v.rel2 := acc_src_r;
+        else
+          command(MC_MERGE_S, acc_dst_r);
+          free_label(acc_src_r);
+        end if;
+        dispatch;
 
     else  -- unreachable
         v.state := IDLE_S;
@@ -722,6 +837,8 @@ begin
     dbg_i.b_nxt <= bw.nxt; dbg_i.b_prv <= bw.prv; dbg_i.b_mst <= bw.mst; dbg_i.b_fin <= bw.fin;
     dbg_i.in_use <= to_unsigned(r.in_use, 16);
     rin <= v;
+    acc_pend_n <= acc_pend_v; acc_send_n <= acc_send_v; m_acc0_n <= m_acc0_v;
+    acc_src_n <= acc_src_v; acc_dst_n <= acc_dst_v;
   end process;
 
   -- the merge commands leave through a register: the disjoint-set RAM's output would otherwise
@@ -730,6 +847,8 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
+      acc_pend_r <= acc_pend_n; acc_send_r <= acc_send_n; m_acc0_r <= m_acc0_n;
+      acc_src_r <= acc_src_n; acc_dst_r <= acc_dst_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -737,11 +856,14 @@ begin
         fin2_q <= unpack(a_rd).fin and unpack(b_rd).fin;
         a_last_q <= '1' when unpack(a_rd).nxt = 0 else '0';
         b_last_q <= '1' when unpack(b_rd).nxt = 0 else '0';
+        a_acc0_q <= '1' when unpack(a_rd).prv = 0 else '0';
+        b_acc0_q <= '1' when unpack(b_rd).prv = 0 else '0';
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
       if Rst = '1' then
         r <= REG_INIT_C;
+        acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1';
         mc_cmd_r <= MC_NONE_S;
       end if;
     end if;
