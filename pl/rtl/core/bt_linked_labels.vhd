@@ -5,9 +5,11 @@
 -- flag of each master lives in the same word. A Mealy state machine (the states
 -- of thesis figure 3.8) creates subsets for new labels, unites subsets (the
 -- second list is inserted behind the first master), keeps a finished master as
--- master of a union, removes one of two finished masters, exchanges the master
--- when a child finishes first, shrinks subsets by their finished labels and
--- removes a subset when its last label is done. It drives bt_merge_features
+-- master of a union, removes one of two finished masters, shrinks subsets by
+-- their finished labels and removes a subset when its last label is done. A
+-- child that finishes before its master becomes the master's accumulator (the
+-- thesis exchanges the master instead, walking the list: kept for
+-- DS_RD_REG_G = false); the accumulator is merged into the master when it finishes. It drives bt_merge_features
 -- (store to buffer A/B, merge, send out) so that features are only ever merged
 -- between two finished labels, into the master, and returns labels to the
 -- free-label pool. Join-queue entries take priority over finished labels.
@@ -503,7 +505,14 @@ begin
             v.last_b := v.mb;
             v.state := CORRECT_LAST_CHILD_S;
             if (sw = '1' and b_last_q = '1') or (sw = '0' and a_last_q = '1') then
-              union_done;  -- A was alone too (both kept an accumulator, so figure 3.9 did not apply)
+              -- A was alone too (both kept an accumulator, so figure 3.9 did not apply): no child to
+              -- fix; the union ends in the next clock (no dispatch from this state)
+              if acc_pend_v = '1' then
+                acc_pend_v := '0';
+                v.state := ACC_STORE_A_S;
+              else
+                v.state := IDLE_S;
+              end if;
             end if;
           else
             if not DS_RD_REG_G then
