@@ -105,6 +105,15 @@ architecture rtl of bt_linked_labels is
     return t(SW_C - 1 downto 0);
   end function;
 
+  -- two labels alike, on the bits a label of this unit has (the words' fields are resized)
+  function same_lab(a, b : label_t) return std_logic is
+  begin
+    if a(LW_C - 1 downto 0) = b(LW_C - 1 downto 0) then
+      return '1';
+    end if;
+    return '0';
+  end function;
+
   function unpack(d : std_logic_vector(DW_C - 1 downto 0)) return word_t is
     variable w : word_t;
   begin
@@ -179,6 +188,9 @@ architecture rtl of bt_linked_labels is
   -- likewise: both words finished, and each word's next pointer 0
   signal fin2_q, a_last_q, b_last_q : std_logic := '0';
   signal a_acc0_q, b_acc0_q : std_logic := '1';  -- the word's previous field is 0 (a master: no accumulator)
+  -- the masters compared in the wait clock, with the labels the read was issued for (checkMasters:
+  -- one subset already, each label its own master; checkFinished: the finished label is a master)
+  signal same_m_q, a_mja_q, b_mjb_q, a_mf_q, b_mf_q : std_logic := '0';
   -- with the read register, a finished child that leaves its subset while the master still grows
   -- becomes the master's accumulator (the master's previous field, otherwise 0, points to it; later
   -- such children are merged into it; it is merged into the master when that finishes), instead of
@@ -248,6 +260,7 @@ begin
     variable fq_l : label_t;
     variable hold : std_logic;
     variable sw, fin2, b_alone : std_logic;
+    variable same, a_m, b_m : std_logic;
     variable acc_a, acc_b, acc0 : std_logic;
     variable acc_n : label_t;
     variable acc_pend_v, acc_send_v, m_acc0_v : std_logic;
@@ -416,16 +429,25 @@ begin
 
     elsif r.state = CHECK_MASTERS_S then
         v.fast_join := '0';
-        if e1.mst = e2.mst then
+        -- with the read register the compares come from flags set beside it in the wait clock
+        if DS_RD_REG_G then
+          same := same_m_q; a_m := a_mja_q; b_m := b_mjb_q;
+        else
+          same := '0'; a_m := '0'; b_m := '0';
+          if e1.mst = e2.mst then same := '1'; end if;
+          if e1.mst = r.ja then a_m := '1'; end if;
+          if e2.mst = r.jb then b_m := '1'; end if;
+        end if;
+        if same = '1' then
           dispatch;  -- already in one subset
-        elsif e1.mst = r.ja and e2.mst = r.jb and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1'
-                                                    and a_acc0_q = '1' and b_acc0_q = '1')
-                                                   or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
+        elsif a_m = '1' and b_m = '1' and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1'
+                                            and a_acc0_q = '1' and b_acc0_q = '1')
+                                           or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
           -- two subsets of one element each (figure 3.9)
           wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
           wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
           dispatch;
-        elsif DS_RD_REG_G and e1.mst = r.ja and e2.mst = r.jb then
+        elsif DS_RD_REG_G and a_m = '1' and b_m = '1' then
           -- both labels are masters: their words are the masters' words, so they stay in the read
           -- registers for checkMasterFlags instead of being read again (two clocks less a join)
           hold := '1';
@@ -570,7 +592,13 @@ begin
           ec.prv := r.new_master;
         end if;
         v.first_fin := '0';
-        if ec.nxt /= 0 then
+        if DS_RD_REG_G then
+          b_m := not b_last_q;
+        else
+          b_m := '0';
+          if ec.nxt /= 0 then b_m := '1'; end if;
+        end if;
+        if b_m = '1' then  -- the walk goes on
           wr_a(r.c, mk(ec.nxt, ec.prv, r.new_master, '0'));
           rd_b(ec.nxt);
           v.c := ec.nxt;
@@ -627,7 +655,15 @@ begin
         if not ACC_C then
           acc0 := '1';
         end if;
-        if e1.mst = r.f and e1.nxt = 0 then
+        if DS_RD_REG_G then
+          if r.f_on_b = '1' then a_m := b_mf_q; b_m := b_last_q; else a_m := a_mf_q; b_m := a_last_q; end if;
+        else
+          a_m := '0'; b_m := '0';
+          if e1.mst = r.f then a_m := '1'; end if;
+          if e1.nxt = 0 then b_m := '1'; end if;
+        end if;
+        -- a_m: the finished label is a master; b_m: its word is the last of the list
+        if a_m = '1' and b_m = '1' then
           if acc0 = '1' then
             command(MC_SEND_S, r.f);       -- a region of one label: done
             free_label(r.f);
@@ -638,7 +674,7 @@ begin
             acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '1';
             v.state := ACC_MERGE_S;
           end if;
-        elsif e1.mst = r.f then
+        elsif a_m = '1' then
           wr_a(r.f, mk(e1.nxt, (others => '0'), e1.mst, '1', e1.size));  -- the master finishes first
           if acc0 = '1' then
             dispatch;
@@ -867,6 +903,11 @@ begin
         b_last_q <= '1' when unpack(b_rd).nxt = 0 else '0';
         a_acc0_q <= '1' when unpack(a_rd).prv = 0 else '0';
         b_acc0_q <= '1' when unpack(b_rd).prv = 0 else '0';
+        same_m_q <= same_lab(unpack(a_rd).mst, unpack(b_rd).mst);
+        a_mja_q <= same_lab(unpack(a_rd).mst, r.ja);
+        b_mjb_q <= same_lab(unpack(b_rd).mst, r.jb);
+        a_mf_q <= same_lab(unpack(a_rd).mst, r.f);
+        b_mf_q <= same_lab(unpack(b_rd).mst, r.f);
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
