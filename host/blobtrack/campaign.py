@@ -33,6 +33,7 @@ class ClassResult:
     frames: int = 0
     mismatches: int = 0
     overflows: int = 0
+    silent: int = 0  # mismatched frames without the overflow flag: the ones a user cannot tell
     max_labels: int = 0
     max_join: int = 0
     max_fin: int = 0
@@ -44,7 +45,8 @@ class ClassResult:
         def stats(v):
             return {"min": min(v), "median": statistics.median(v), "max": max(v)} if v else None
         return {"class": self.name, "width": self.width, "height": self.height, "frames": self.frames,
-                "mismatches": self.mismatches, "overflows": self.overflows, "max_labels": self.max_labels,
+                "mismatches": self.mismatches, "overflows": self.overflows,
+                "silent_mismatches": self.silent, "max_labels": self.max_labels,
                 "max_join_queue": self.max_join, "max_finished_queue": self.max_fin,
                 "frame_done_latency": stats(self.frame_latency), "region_latency": stats(self.region_latency),
                 "worst_image": self.worst_image}
@@ -71,9 +73,10 @@ def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
         for img, fr in zip(chunk, frames):
             res.frames += 1
             want = run_frame(img, CFG)
+            st = fr.status
             if sorted(map(region_key, want.regions)) != sorted(map(region_key, fr.regions)):
                 res.mismatches += 1
-            st = fr.status
+                res.silent += int(not st["overflow"])
             res.overflows += int(st["overflow"])
             res.max_labels = max(res.max_labels, st["max_labels"])
             res.max_join = max(res.max_join, st["max_join_queue"])
@@ -159,7 +162,8 @@ def markdown(rep: dict) -> str:
              f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks. Core: DS_RD_REG_G = "
              f"{str(rep.get('ds_rd_reg', True)).lower()}."), "",
              (f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
-             f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**."), "",
+             f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**; mismatches "
+             f"without the overflow flag: **{sum(c['silent_mismatches'] for c in rep['classes'])}**."), "",
              ("| class | size | frames | labels (thesis) | join queue (thesis) | finished queue (thesis) | "
              "frame-done latency min/median/max | region latency min/median/max |"),
              "|---|---|---|---|---|---|---|---|"]

@@ -17,3 +17,18 @@ def test_small_campaign_is_exact_without_overflow(tmp_path):
     assert (tmp_path / "latency.png").stat().st_size > 1000
     assert "thesis" in (tmp_path / "campaign.md").read_text()
     assert (tmp_path / "adversarial-search-126x128.pgm").exists()
+
+
+def test_a_class_counts_flagged_and_silent_mismatches_apart(tmp_path):
+    # at full load the one-row pitch-3 stack overruns the equivalence unit (docs/pl/core.md): its frame
+    # is flagged and its regions are wrong; an empty frame beside it is exact
+    from blobtrack.campaign import run_class
+    from blobtrack.rtl.ghdl import CameraTiming
+    from blobtrack.stress import stacked_combs
+
+    stack = stacked_combs(126, 128, 1, 3)
+    empty = stack * 0
+    res = run_class("stack", [stack, empty], tmp_path, timing=CameraTiming(hblank=1, vblank=1))
+    assert res.frames == 2
+    assert res.overflows == 1 and res.mismatches == 1
+    assert res.silent == 0 and res.summary()["silent_mismatches"] == 0
