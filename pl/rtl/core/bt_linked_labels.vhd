@@ -9,7 +9,8 @@
 -- their finished labels and removes a subset when its last label is done. A
 -- child that finishes before its master becomes the master's accumulator (the
 -- thesis exchanges the master instead, walking the list: kept for
--- DS_RD_REG_G = false); the accumulator is merged into the master when it finishes. It drives bt_merge_features
+-- DS_RD_REG_G = false); the accumulator is merged into the master when that
+-- finishes. It drives bt_merge_features
 -- (store to buffer A/B, merge, send out) so that features are only ever merged
 -- between two finished labels, into the master, and returns labels to the
 -- free-label pool. Join-queue entries take priority over finished labels.
@@ -273,6 +274,21 @@ begin
     procedure dispatch is
       variable free : boolean;
       variable na   : label_t;
+      -- the finished label's word is read now (port B when on_b); its store leaves in the wait clock
+      -- (with DS_RD_REG_G, else checkFinished issues it)
+      procedure start_finished(on_b : boolean) is
+      begin
+        fpop := '1';
+        v.f := fq_l;
+        v.rd_wait := WAIT_C;
+        v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
+        v.state := CHECK_FINISHED_S;
+        if on_b then
+          ba := fq_l; v.f_on_b := '1';
+        else
+          aa := fq_l;
+        end if;
+      end procedure;
     begin
       disp := '1';
       -- a port is free when this clock does not write through it (a dispatching state reads nothing)
@@ -294,11 +310,7 @@ begin
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
             if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
-              fpop := '1';
-              v.f := fq_l;
-              ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
-              v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-              v.state := CHECK_FINISHED_S;
+              start_finished(true);
             end if;
           elsif bwe = '0' then
             ba := na; bwe := '1';
@@ -314,15 +326,10 @@ begin
         v.f := fq_l;
         v.state := GET_FINISHED_S;
         if free and r.fh_end = '0' then
-          -- the store leaves in the wait clock (with DS_RD_REG_G), else checkFinished issues it
           if awe = '0' and bwe = '0' then
-            aa := fq_l; v.rd_wait := WAIT_C;
-            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-            v.state := CHECK_FINISHED_S;
-          elsif bwe = '0' and aa /= fq_l then
-            ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
-            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-            v.state := CHECK_FINISHED_S;
+            start_finished(false);
+          elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
+            start_finished(true);
           end if;
         end if;
       else
