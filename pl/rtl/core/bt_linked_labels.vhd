@@ -5,9 +5,12 @@
 -- flag of each master lives in the same word. A Mealy state machine (the states
 -- of thesis figure 3.8) creates subsets for new labels, unites subsets (the
 -- second list is inserted behind the first master), keeps a finished master as
--- master of a union, removes one of two finished masters, exchanges the master
--- when a child finishes first, shrinks subsets by their finished labels and
--- removes a subset when its last label is done. It drives bt_merge_features
+-- master of a union, removes one of two finished masters, shrinks subsets by
+-- their finished labels and removes a subset when its last label is done. A
+-- child that finishes before its master becomes the master's accumulator (the
+-- thesis exchanges the master instead, walking the list: kept for
+-- DS_RD_REG_G = false); the accumulator is merged into the master when that
+-- finishes. It drives bt_merge_features
 -- (store to buffer A/B, merge, send out) so that features are only ever merged
 -- between two finished labels, into the master, and returns labels to the
 -- free-label pool. Join-queue entries take priority over finished labels.
@@ -103,6 +106,15 @@ architecture rtl of bt_linked_labels is
     return t(SW_C - 1 downto 0);
   end function;
 
+  -- two labels alike, on the bits a label of this unit has (the words' fields are resized)
+  function same_lab(a, b : label_t) return std_logic is
+  begin
+    if a(LW_C - 1 downto 0) = b(LW_C - 1 downto 0) then
+      return '1';
+    end if;
+    return '0';
+  end function;
+
   function unpack(d : std_logic_vector(DW_C - 1 downto 0)) return word_t is
     variable w : word_t;
   begin
@@ -176,6 +188,20 @@ architecture rtl of bt_linked_labels is
   signal swap_q   : std_logic := '0';
   -- likewise: both words finished, and each word's next pointer 0
   signal fin2_q, a_last_q, b_last_q : std_logic := '0';
+  signal a_acc0_q, b_acc0_q : std_logic := '1';  -- the word's previous field is 0 (a master: no accumulator)
+  -- the masters compared in the wait clock, with the labels the read was issued for (checkMasters:
+  -- one subset already, each label its own master; checkFinished: the finished label is a master)
+  signal same_m_q, a_mja_q, b_mjb_q, a_mf_q, b_mf_q : std_logic := '0';
+  -- with the read register, a finished child that leaves its subset while the master still grows
+  -- becomes the master's accumulator (the master's previous field, otherwise 0, points to it; later
+  -- such children are merged into it; it is merged into the master when that finishes), instead of
+  -- becoming the master itself (the thesis' master exchange walks the whole list)
+  constant ACC_C : boolean := DS_RD_REG_G;
+  -- the accumulators' registers, beside the record (see docs/synthesis.md: GHDL 2.0's synthesis)
+  signal acc_pend_r, acc_pend_n : std_logic := '0';  -- a union left an accumulator to merge (src into dst)
+  signal acc_src_r, acc_src_n, acc_dst_r, acc_dst_n : label_t := (others => '0');
+  signal acc_send_r, acc_send_n : std_logic := '0';  -- ... and the merged record leaves as a region
+  signal m_acc0_r, m_acc0_n : std_logic := '1';      -- the finished child's master has no accumulator
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -235,6 +261,11 @@ begin
     variable fq_l : label_t;
     variable hold : std_logic;
     variable sw, fin2, b_alone : std_logic;
+    variable same, a_m, b_m : std_logic;
+    variable acc_a, acc_b, acc0 : std_logic;
+    variable acc_n : label_t;
+    variable acc_pend_v, acc_send_v, m_acc0_v : std_logic;
+    variable acc_src_v, acc_dst_v : label_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -243,6 +274,21 @@ begin
     procedure dispatch is
       variable free : boolean;
       variable na   : label_t;
+      -- the finished label's word is read now (port B when on_b); its store leaves in the wait clock
+      -- (with DS_RD_REG_G, else checkFinished issues it)
+      procedure start_finished(on_b : boolean) is
+      begin
+        fpop := '1';
+        v.f := fq_l;
+        v.rd_wait := WAIT_C;
+        v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
+        v.state := CHECK_FINISHED_S;
+        if on_b then
+          ba := fq_l; v.f_on_b := '1';
+        else
+          aa := fq_l;
+        end if;
+      end procedure;
     begin
       disp := '1';
       -- a port is free when this clock does not write through it (a dispatching state reads nothing)
@@ -264,11 +310,7 @@ begin
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
             if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
-              fpop := '1';
-              v.f := fq_l;
-              ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
-              v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-              v.state := CHECK_FINISHED_S;
+              start_finished(true);
             end if;
           elsif bwe = '0' then
             ba := na; bwe := '1';
@@ -284,19 +326,25 @@ begin
         v.f := fq_l;
         v.state := GET_FINISHED_S;
         if free and r.fh_end = '0' then
-          -- the store leaves in the wait clock (with DS_RD_REG_G), else checkFinished issues it
           if awe = '0' and bwe = '0' then
-            aa := fq_l; v.rd_wait := WAIT_C;
-            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-            v.state := CHECK_FINISHED_S;
-          elsif bwe = '0' and aa /= fq_l then
-            ba := fq_l; v.rd_wait := WAIT_C; v.f_on_b := '1';
-            v.pend_cmd := MC_STORE_A_S; v.pend_lab := fq_l;
-            v.state := CHECK_FINISHED_S;
+            start_finished(false);
+          elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
+            start_finished(true);
           end if;
         end if;
       else
         v.state := IDLE_S;
+      end if;
+    end procedure;
+
+    -- the end of a union: an accumulator left to merge first, else the next operation
+    procedure union_done is
+    begin
+      if acc_pend_v = '1' then  -- (v: checkMasterFlags may have set it in this clock)
+        acc_pend_v := '0';
+        v.state := ACC_STORE_A_S;
+      else
+        dispatch;
       end if;
     end procedure;
 
@@ -340,6 +388,8 @@ begin
     -- read the queue heads here, so that they are in the sensitivity list of this process
     jq_v := r.jh_v; jq_d := r.jh_d; fq_v := r.fh_v; fq_l := r.fh_l;
     v := r;
+    acc_pend_v := acc_pend_r; acc_send_v := acc_send_r; m_acc0_v := m_acc0_r;
+    acc_src_v := acc_src_r; acc_dst_v := acc_dst_r;
     aa := (others => '0'); ba := (others => '0');
     awe := '0'; bwe := '0';
     aw := WORD_NONE_C; bw := WORD_NONE_C;
@@ -386,15 +436,25 @@ begin
 
     elsif r.state = CHECK_MASTERS_S then
         v.fast_join := '0';
-        if e1.mst = e2.mst then
+        -- with the read register the compares come from flags set beside it in the wait clock
+        if DS_RD_REG_G then
+          same := same_m_q; a_m := a_mja_q; b_m := b_mjb_q;
+        else
+          same := '0'; a_m := '0'; b_m := '0';
+          if e1.mst = e2.mst then same := '1'; end if;
+          if e1.mst = r.ja then a_m := '1'; end if;
+          if e2.mst = r.jb then b_m := '1'; end if;
+        end if;
+        if same = '1' then
           dispatch;  -- already in one subset
-        elsif e1.mst = r.ja and e2.mst = r.jb and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1')
-                                                   or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
+        elsif a_m = '1' and b_m = '1' and ((DS_RD_REG_G and a_last_q = '1' and b_last_q = '1'
+                                            and a_acc0_q = '1' and b_acc0_q = '1')
+                                           or (not DS_RD_REG_G and e1.nxt = 0 and e2.nxt = 0)) then
           -- two subsets of one element each (figure 3.9)
           wr_a(r.ja, mk(r.jb, (others => '0'), r.ja, e1.fin, sat_add(e1.size, e2.size)));
           wr_b(r.jb, mk((others => '0'), r.ja, r.ja, '0'));
           dispatch;
-        elsif DS_RD_REG_G and e1.mst = r.ja and e2.mst = r.jb then
+        elsif DS_RD_REG_G and a_m = '1' and b_m = '1' then
           -- both labels are masters: their words are the masters' words, so they stay in the read
           -- registers for checkMasterFlags instead of being read again (two clocks less a join)
           hold := '1';
@@ -444,7 +504,28 @@ begin
           end if;
           v.state := JOIN_FIN_MASTERS_S;
         else
-          wr_a(v.ma, mk(v.mb, (others => '0'), v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
+          -- the union's accumulator: A's, else B's when A still grows; two of them (or B's beside a
+          -- finished A) are merged once the lists are joined (acc_pend)
+          acc_n := (others => '0');
+          if ACC_C then
+            if sw = '1' then acc_a := b_acc0_q; acc_b := a_acc0_q; else acc_a := a_acc0_q; acc_b := b_acc0_q; end if;
+            if acc_b = '1' then
+              acc_n := v.ea.prv;
+            elsif acc_a = '1' and v.ea.fin = '0' then
+              acc_n := v.eb.prv;
+            else
+              acc_n := v.ea.prv;
+              acc_pend_v := '1';
+              acc_src_v := v.eb.prv;
+              acc_send_v := '0';
+              if v.ea.fin = '1' then
+                acc_dst_v := v.ma;
+              else
+                acc_dst_v := v.ea.prv;
+              end if;
+            end if;
+          end if;
+          wr_a(v.ma, mk(v.mb, acc_n, v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size)));
           v.buf_child := v.ea.nxt;
           if DS_RD_REG_G and r.fast_join = '1' then
             -- B alone into A: B's word behind A's master word in the same clock; A's old first child
@@ -452,6 +533,16 @@ begin
             wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
             v.last_b := v.mb;
             v.state := CORRECT_LAST_CHILD_S;
+            if (sw = '1' and b_last_q = '1') or (sw = '0' and a_last_q = '1') then
+              -- A was alone too (both kept an accumulator, so figure 3.9 did not apply): no child to
+              -- fix; the union ends in the next clock (no dispatch from this state)
+              if acc_pend_v = '1' then
+                acc_pend_v := '0';
+                v.state := ACC_STORE_A_S;
+              else
+                v.state := IDLE_S;
+              end if;
+            end if;
           else
             if not DS_RD_REG_G then
               null;
@@ -483,7 +574,7 @@ begin
             end if;
             v.state := CORRECT_LAST_CHILD_S;
           else
-            dispatch;
+            union_done;
           end if;
         end if;
 
@@ -508,7 +599,13 @@ begin
           ec.prv := r.new_master;
         end if;
         v.first_fin := '0';
-        if ec.nxt /= 0 then
+        if DS_RD_REG_G then
+          b_m := not b_last_q;
+        else
+          b_m := '0';
+          if ec.nxt /= 0 then b_m := '1'; end if;
+        end if;
+        if b_m = '1' then  -- the walk goes on
           wr_a(r.c, mk(ec.nxt, ec.prv, r.new_master, '0'));
           rd_b(ec.nxt);
           v.c := ec.nxt;
@@ -519,13 +616,13 @@ begin
             v.last_b := r.c;
             v.state := CORRECT_LAST_CHILD_S;
           else
-            dispatch;
+            union_done;
           end if;
         end if;
 
     elsif r.state = CORRECT_LAST_CHILD_S then
         wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin, e2.size));
-        dispatch;
+        union_done;
 
       -- ---------------------------------------------------------- finished labels
     elsif r.state = GET_FINISHED_S then
@@ -560,13 +657,39 @@ begin
           v.pend_cmd := MC_NONE_S;  -- a dispatch's store of this label, without a wait clock to leave in
           v.pend_lab := (others => '0');
         end if;
-        if e1.mst = r.f and e1.nxt = 0 then
-          command(MC_SEND_S, r.f);       -- a region of one label: done
-          free_label(r.f);
-          dispatch;
-        elsif e1.mst = r.f then
-          wr_a(r.f, mk(e1.nxt, e1.prv, e1.mst, '1', e1.size));  -- the master finishes first
-          dispatch;
+        -- the finished label's word has no accumulator (a master's previous field)
+        if r.f_on_b = '1' then acc0 := b_acc0_q; else acc0 := a_acc0_q; end if;
+        if not ACC_C then
+          acc0 := '1';
+        end if;
+        if DS_RD_REG_G then
+          if r.f_on_b = '1' then a_m := b_mf_q; b_m := b_last_q; else a_m := a_mf_q; b_m := a_last_q; end if;
+        else
+          a_m := '0'; b_m := '0';
+          if e1.mst = r.f then a_m := '1'; end if;
+          if e1.nxt = 0 then b_m := '1'; end if;
+        end if;
+        -- a_m: the finished label is a master; b_m: its word is the last of the list
+        if a_m = '1' and b_m = '1' then
+          if acc0 = '1' then
+            command(MC_SEND_S, r.f);       -- a region of one label: done
+            free_label(r.f);
+            dispatch;
+          else
+            -- its accumulator joins it (buffer A holds the label's record) and the region leaves
+            command(MC_STORE_B_S, e1.prv);
+            acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '1';
+            v.state := ACC_MERGE_S;
+          end if;
+        elsif a_m = '1' then
+          wr_a(r.f, mk(e1.nxt, (others => '0'), e1.mst, '1', e1.size));  -- the master finishes first
+          if acc0 = '1' then
+            dispatch;
+          else
+            command(MC_STORE_B_S, e1.prv);  -- ... and takes its accumulator's features
+            acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '0';
+            v.state := ACC_MERGE_S;
+          end if;
         else
           if not DS_RD_REG_G then
             command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
@@ -581,8 +704,14 @@ begin
         v.em := e1;
         v.en := e2;
         v.fm := e1.fin;
+        m_acc0_v := '1';
+        if ACC_C then
+          m_acc0_v := a_acc0_q;  -- e1 is the master's word
+        end if;
         if e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
+        elsif ACC_C and a_acc0_q = '0' then
+          command(MC_STORE_B_S, e1.prv);  -- the accumulator, merged with the child in closeGap
         end if;
         if not DS_RD_REG_G and r.prv_is_m = '0' then
           rd_a(r.ef.prv);
@@ -603,6 +732,11 @@ begin
           v.rel2 := r.m;
           dispatch;
         else
+          -- a child that leaves a growing master without accumulator becomes it: when the master is
+          -- its previous element, that write sets the pointer too
+          if ACC_C and r.fm = '0' and m_acc0_r = '1' and r.prv_is_m = '1' then
+            ep.prv := r.f;
+          end if;
           wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size));
           if r.ef_last = '0' then
             wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
@@ -611,6 +745,14 @@ begin
             command(MC_MERGE_S, r.m);    -- shrink (figure 3.6)
             free_label(r.f);
             dispatch;
+          elsif ACC_C and m_acc0_r = '0' then
+            command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
+            free_label(r.f);
+            dispatch;
+          elsif ACC_C and r.prv_is_m = '1' then
+            dispatch;                    -- the child is the accumulator now
+          elsif ACC_C then
+            v.state := ACC_SET_S;        -- the master's pointer to its new accumulator
           else
             v.state := CLEAR_ELEMENT_S;  -- master exchange (figures 3.12, 3.13)
           end if;
@@ -633,6 +775,31 @@ begin
         else
           dispatch;
         end if;
+
+      -- ---------------------------------------------------------- accumulators
+    elsif r.state = ACC_SET_S then
+        wr_a(r.m, mk(r.em.nxt, r.f, r.m, r.em.fin, r.em.size));
+        dispatch;
+
+    elsif r.state = ACC_STORE_A_S then
+        command(MC_STORE_A_S, acc_src_r);
+        v.state := ACC_STORE_B_S;
+
+    elsif r.state = ACC_STORE_B_S then
+        command(MC_STORE_B_S, acc_dst_r);
+        v.state := ACC_MERGE_S;
+
+    elsif r.state = ACC_MERGE_S then
+        if acc_send_r = '1' then
+          command(MC_MERGE_SEND_S, acc_dst_r);  -- a master alone with its accumulator: the region
+          free_label(acc_dst_r);
+          v.rel2_v := '1';
+          v.rel2 := acc_src_r;
+        else
+          command(MC_MERGE_S, acc_dst_r);
+          free_label(acc_src_r);
+        end if;
+        dispatch;
 
     else  -- unreachable
         v.state := IDLE_S;
@@ -722,6 +889,8 @@ begin
     dbg_i.b_nxt <= bw.nxt; dbg_i.b_prv <= bw.prv; dbg_i.b_mst <= bw.mst; dbg_i.b_fin <= bw.fin;
     dbg_i.in_use <= to_unsigned(r.in_use, 16);
     rin <= v;
+    acc_pend_n <= acc_pend_v; acc_send_n <= acc_send_v; m_acc0_n <= m_acc0_v;
+    acc_src_n <= acc_src_v; acc_dst_n <= acc_dst_v;
   end process;
 
   -- the merge commands leave through a register: the disjoint-set RAM's output would otherwise
@@ -730,6 +899,8 @@ begin
   begin
     if rising_edge(Clk) then
       r <= rin;
+      acc_pend_r <= acc_pend_n; acc_send_r <= acc_send_n; m_acc0_r <= m_acc0_n;
+      acc_src_r <= acc_src_n; acc_dst_r <= acc_dst_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -737,11 +908,19 @@ begin
         fin2_q <= unpack(a_rd).fin and unpack(b_rd).fin;
         a_last_q <= '1' when unpack(a_rd).nxt = 0 else '0';
         b_last_q <= '1' when unpack(b_rd).nxt = 0 else '0';
+        a_acc0_q <= '1' when unpack(a_rd).prv = 0 else '0';
+        b_acc0_q <= '1' when unpack(b_rd).prv = 0 else '0';
+        same_m_q <= same_lab(unpack(a_rd).mst, unpack(b_rd).mst);
+        a_mja_q <= same_lab(unpack(a_rd).mst, r.ja);
+        b_mjb_q <= same_lab(unpack(b_rd).mst, r.jb);
+        a_mf_q <= same_lab(unpack(a_rd).mst, r.f);
+        b_mf_q <= same_lab(unpack(b_rd).mst, r.f);
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
       if Rst = '1' then
         r <= REG_INIT_C;
+        acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1';
         mc_cmd_r <= MC_NONE_S;
       end if;
     end if;
