@@ -115,7 +115,7 @@ FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
 # The throughput guarantee (docs/pl/core.md, "Throughput"): every image is exact when each row of B beats
 # is followed by at least B * IDLE / (1 - IDLE) idle clocks (a fraction IDLE of the clocks idle). The stack
 # of one-row combs at pitch 3 sets it; no unit that does one operation at a time can serve it at full load.
-GUARANTEE_IDLE = 0.75
+GUARANTEE_IDLE = 0.70
 
 
 def guarantee_hblank(width: int) -> int:

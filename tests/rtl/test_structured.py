@@ -4,7 +4,7 @@ bounds: at full load every frame is exact or flagged, never silently wrong, and 
 dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
 docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~4.9 clocks);
 and the throughput guarantee: with its line blanking every family is exact, within the bounds, and
-70 % idle clocks instead of 75 % are not enough for its worst family."""
+65 % idle clocks instead of 70 % are not enough for its worst family."""
 import math
 
 import pytest
@@ -35,7 +35,7 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
 
 def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
     hb = guarantee_hblank(1023)
-    assert hb == 3 * 341  # 75 % of the clocks idle: 341 beats and 1023 idle clocks a row
+    assert hb == 796  # 70 % of the clocks idle: 341 beats and ceil(341 * 7 / 3) idle clocks a row
     rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
@@ -44,7 +44,7 @@ def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
 
 
 def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():
-    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=796)  # 70 % idle
+    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=634)  # 65 % idle: ceil(341 * 65 / 35)
     assert any(r["flagged"] for r in rows if r["image"] == "stacked t1 p3")
     assert all(r["exact"] or r["flagged"] for r in rows)
 

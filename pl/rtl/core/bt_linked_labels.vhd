@@ -179,6 +179,32 @@ architecture rtl of bt_linked_labels is
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
     jh_new => '0', fh_end => '0', fast_join => '0');
+  -- the registers keep a label's LW_C bits only: every label is below 2^LW_C, and without this
+  -- synthesis keeps the upper bits as flip-flops (fed by multiplexers it cannot prove constant) and
+  -- every label compare and multiplexer at their full 16 bits
+  function lt(l : label_t) return label_t is
+  begin
+    return resize(l(LW_C - 1 downto 0), 16);
+  end function;
+
+  function wt(w : word_t) return word_t is
+    variable t : word_t := w;
+  begin
+    t.nxt := lt(w.nxt); t.prv := lt(w.prv); t.mst := lt(w.mst);
+    return t;
+  end function;
+
+  function trim(v : reg_t) return reg_t is
+    variable t : reg_t := v;
+  begin
+    t.ja := lt(v.ja); t.jb := lt(v.jb); t.f := lt(v.f); t.ma := lt(v.ma); t.mb := lt(v.mb);
+    t.ea := wt(v.ea); t.eb := wt(v.eb); t.ef := wt(v.ef); t.em := wt(v.em); t.en := wt(v.en);
+    t.m := lt(v.m); t.c := lt(v.c); t.new_master := lt(v.new_master); t.buf_child := lt(v.buf_child);
+    t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
+    t.pend_lab := lt(v.pend_lab);
+    return t;
+  end function;
+
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
   signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
@@ -202,6 +228,9 @@ architecture rtl of bt_linked_labels is
   signal acc_src_r, acc_src_n, acc_dst_r, acc_dst_n : label_t := (others => '0');
   signal acc_send_r, acc_send_n : std_logic := '0';  -- ... and the merged record leaves as a region
   signal m_acc0_r, m_acc0_n : std_logic := '1';      -- the finished child's master has no accumulator
+  -- closeGap went on with the next finished label, the child's previous element: its word is the one
+  -- closeGap wrote (in ef), checkFinished needs no read (a chain of children that finish in list order)
+  signal fwd_r, fwd_n : std_logic := '0';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -266,6 +295,7 @@ begin
     variable acc_n : label_t;
     variable acc_pend_v, acc_send_v, m_acc0_v : std_logic;
     variable acc_src_v, acc_dst_v : label_t;
+    variable fwd_v : std_logic;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -390,6 +420,7 @@ begin
     v := r;
     acc_pend_v := acc_pend_r; acc_send_v := acc_send_r; m_acc0_v := m_acc0_r;
     acc_src_v := acc_src_r; acc_dst_v := acc_dst_r;
+    fwd_v := '0';
     aa := (others => '0'); ba := (others => '0');
     awe := '0'; bwe := '0';
     aw := WORD_NONE_C; bw := WORD_NONE_C;
@@ -644,6 +675,9 @@ begin
         if r.f_on_b = '1' then
           e1 := e2;
         end if;
+        if fwd_r = '1' then
+          e1 := r.ef;  -- written by closeGap in the last clock (a child: the decisions below follow)
+        end if;
         v.ef := e1;
         v.prv_is_m := '0';
         if e1.prv = e1.mst then
@@ -662,7 +696,9 @@ begin
         if not ACC_C then
           acc0 := '1';
         end if;
-        if DS_RD_REG_G then
+        if fwd_r = '1' then
+          a_m := '0'; b_m := '0';
+        elsif DS_RD_REG_G then
           if r.f_on_b = '1' then a_m := b_mf_q; b_m := b_last_q; else a_m := a_mf_q; b_m := a_last_q; end if;
         else
           a_m := '0'; b_m := '0';
@@ -693,6 +729,8 @@ begin
         else
           if not DS_RD_REG_G then
             command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
+          elsif fwd_r = '1' then
+            command(MC_STORE_A_S, r.f);       -- (leaves in the wait clock)
           end if;
           v.m := e1.mst;
           rd_a(e1.mst);
@@ -741,14 +779,26 @@ begin
           if r.ef_last = '0' then
             wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
           end if;
-          if r.fm = '1' then
-            command(MC_MERGE_S, r.m);    -- shrink (figure 3.6)
+          if r.fm = '1' or (ACC_C and m_acc0_r = '0') then
+            if r.fm = '1' then
+              command(MC_MERGE_S, r.m);       -- shrink (figure 3.6)
+            else
+              command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
+            end if;
             free_label(r.f);
-            dispatch;
-          elsif ACC_C and m_acc0_r = '0' then
-            command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
-            free_label(r.f);
-            dispatch;
+            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1' then
+              -- the next finished label is the previous element (a child too): its word is the one
+              -- written now, so checkFinished goes on without a read (its store leaves after the
+              -- wait clock that follows, not in the clock after this MERGE)
+              fpop := '1';
+              v.f := fq_l;
+              v.f_on_b := '0';
+              v.ef := mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size);
+              fwd_v := '1';
+              v.state := CHECK_FINISHED_S;
+            else
+              dispatch;
+            end if;
           elsif ACC_C and r.prv_is_m = '1' then
             dispatch;                    -- the child is the accumulator now
           elsif ACC_C then
@@ -891,6 +941,7 @@ begin
     rin <= v;
     acc_pend_n <= acc_pend_v; acc_send_n <= acc_send_v; m_acc0_n <= m_acc0_v;
     acc_src_n <= acc_src_v; acc_dst_n <= acc_dst_v;
+    fwd_n <= fwd_v;
   end process;
 
   -- the merge commands leave through a register: the disjoint-set RAM's output would otherwise
@@ -898,9 +949,10 @@ begin
   p_reg : process (Clk)
   begin
     if rising_edge(Clk) then
-      r <= rin;
+      r <= trim(rin);
       acc_pend_r <= acc_pend_n; acc_send_r <= acc_send_n; m_acc0_r <= m_acc0_n;
-      acc_src_r <= acc_src_n; acc_dst_r <= acc_dst_n;
+      acc_src_r <= lt(acc_src_n); acc_dst_r <= lt(acc_dst_n);
+      fwd_r <= fwd_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -920,7 +972,7 @@ begin
       mc_lab_r <= cmd_lab_i;
       if Rst = '1' then
         r <= REG_INIT_C;
-        acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1';
+        acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         mc_cmd_r <= MC_NONE_S;
       end if;
     end if;
