@@ -249,7 +249,7 @@ def markdown(reports: list[dict]) -> str:
             seeds = ", ".join(map(str, ECP5_SEEDS))
             spread = ", ".join(map(str, r["ecp5_fmax_seeds_mhz"]))
             lines += ["", (f"ECP5 proxy for {r['config']} (yowasp nextpnr-ecp5 --85k --speed 8, placed and routed, out "
-                      f"of context; placer seeds {seeds}: {spread} MHz): median **{r['ecp5_fmax_mhz']} MHz**, so "
+                      f"of context; placer seeds {seeds}, Fmax from lowest to highest: {spread} MHz): median **{r['ecp5_fmax_mhz']} MHz**, so "
                       f"{r['ecp5_mpixel_per_s']} Mpixel/s at 3 pixels per clock, "
                       f"{r['ecp5_mpixel_per_s'] / LINKRUNCCA['ecp5_MHz']:.2f}x LinkRunCCA's about "
                       f"{LINKRUNCCA['ecp5_MHz']} Mpixel/s on the same flow (goal: 3x); "
