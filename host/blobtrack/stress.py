@@ -131,14 +131,14 @@ def bounds(w: int) -> dict[str, int]:
 
 def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
                labels: int | None = None, join_depth: int | None = None, ds_rd_reg: bool = True,
-               hblank: int = 1) -> list[dict]:
+               hblank: int = 1, one_copy: bool = False) -> list[dict]:
     """Each family image (alone, or all back to back) through `engine` with a beat every clock of a line
     and `hblank` clocks of line blanking (1: full load); a row per image with its peaks and verdict."""
     from .model import Config, region_key, run_frame
     from .rtl import run_ghdl, run_verilator
     from .rtl.ghdl import CameraTiming, CoreSize
 
-    size = CoreSize(width, height, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg)
+    size = CoreSize(width, height, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg, one_copy=one_copy)
     images = [(name, img, fam) for fam in families for name, img in FAMILIES[fam](width, height)]
     cfg = Config(threshold=100)
     runner = run_verilator if engine == "verilator" else run_ghdl
@@ -159,7 +159,7 @@ def run_stress(width: int, height: int, families: list[str], engine: str, alone:
 
 
 def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, labels: int | None = None,
-                join_depth: int | None = None, ds_rd_reg: bool = True) -> int:
+                join_depth: int | None = None, ds_rd_reg: bool = True, one_copy: bool = False) -> int:
     """The fewest clocks of line blanking (1-clock frame blanking) that make the frame exact and
     unflagged: a binary search; -1 when even `limit` does not."""
     from .model import Config, region_key, run_frame
@@ -173,7 +173,8 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 
     def ok(hb: int) -> bool:
         r = runner([img], cfg, CameraTiming(hblank=hb, vblank=1),
-                   size=CoreSize(w, h, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg))[0]
+                   size=CoreSize(w, h, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg,
+                                   one_copy=one_copy))[0]
         return not r.status["overflow"] and sorted(map(region_key, r.regions)) == want
 
     if not ok(limit):
@@ -197,19 +198,21 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--join-depth", type=click.IntRange(2), default=None, help="JQ_DEPTH_G (default: the default build's).")
 @click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
               help="The equivalence unit with its RAM words registered (the default build) or the thesis' timing.")
+@click.option("--one-copy", is_flag=True,
+              help="One copy of the feature record (ONE_COPY_G: fewer block RAMs; the merge side waits for free ports).")
 @click.option("--hblank", type=click.IntRange(1), default=None,
               help="Clocks of line blanking (default 1: full load).")
 @click.option("--guarantee", is_flag=True,
               help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle).")
 def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth, ds_rd_reg,
-               hblank, guarantee) -> None:
+               one_copy, hblank, guarantee) -> None:
     """Structured worst cases at full load (or with --hblank / --guarantee): peak queue occupancies against
     the build's sizes and the bounds of docs/pl/core.md."""
     if guarantee and hblank is not None:
         raise click.UsageError("--guarantee and --hblank exclude each other")
     hb = guarantee_hblank(width) if guarantee else (hblank or 1)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
-                      join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb)
+                      join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb, one_copy=one_copy)
     b = bounds(width)
     load = "full load (a beat every clock, 1-clock blanking)" if hb == 1 else \
         f"{hb} clocks of line blanking ({100 * hb / (runs_bound(width) + hb):.1f} % idle)"
@@ -223,7 +226,8 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
         extra = ""
         if find_idle and r["flagged"]:
             img = dict(FAMILIES[r["family"]](width, height))[r["image"]]
-            hb = idle_needed(img, engine, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg)
+            hb = idle_needed(img, engine, labels=labels, join_depth=join_depth, ds_rd_reg=ds_rd_reg,
+                             one_copy=one_copy)
             beats = runs_bound(width)
             extra = (f"; exact from {hb} clocks of line blanking ({100 * hb / (beats + hb):.0f} % idle)" if hb >= 0
                      else "; not exact even at 4096 clocks of line blanking")

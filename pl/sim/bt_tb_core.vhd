@@ -27,6 +27,7 @@ entity bt_tb_core is
     LABELS         : positive := 128;
     JQ_DEPTH       : positive := 32;
     DS_RD_REG      : natural := 1;   -- bt_core's DS_RD_REG_G
+    ONE_COPY       : natural := 0;   -- bt_core's ONE_COPY_G
     SIZE_CHECK     : natural := 1;   -- bt_core's SIZE_CHECK_G (0: a build below the worst-case bound)
     THRESHOLD      : natural := 128;
     WEIGHT_OFFS    : natural := 0;
@@ -94,7 +95,7 @@ begin
 
   u_dut : entity work.bt_core
     generic map (MAX_W_G => MAX_W, MAX_H_G => MAX_H, LABELS_G => LABELS, JQ_DEPTH_G => JQ_DEPTH,
-                 DS_RD_REG_G => DS_RD_REG /= 0, FEAT_COG_G => FEAT_COG /= 0, FEAT_WEIGHTED_G => FEAT_WEIGHTED /= 0,
+                 DS_RD_REG_G => DS_RD_REG /= 0, ONE_COPY_G => ONE_COPY /= 0, FEAT_COG_G => FEAT_COG /= 0, FEAT_WEIGHTED_G => FEAT_WEIGHTED /= 0,
                  FEAT_OCTAGON_G => FEAT_OCTAGON /= 0, FEAT_MOMENTS_G => FEAT_MOMENTS /= 0,
                  SIZE_CHECK_G => SIZE_CHECK /= 0)
     port map (Clk => clk, Rst => rst, In_FrameValid => fv, In_LineValid => lv, In_DataValid => dv,

@@ -18,6 +18,7 @@ RTL_FILES = [
     "pl/rtl/core/bt_track_regions.vhd",
     "pl/rtl/core/bt_linked_labels.vhd",
     "pl/rtl/core/bt_merge_features.vhd",
+    "pl/rtl/core/bt_merge_deferred.vhd",
     "pl/rtl/core/bt_basic_filter.vhd",
     "pl/rtl/core/bt_core.vhd",
     "pl/rtl/core/bt_core_top.vhd",

@@ -26,6 +26,9 @@ entity bt_core is
     FRAMES_G   : positive := FRAMES_DEFAULT_C;  -- frames in flight with their own status (16)
     -- the equivalence unit registers its RAM's words (faster clock, more clocks per operation)
     DS_RD_REG_G : boolean := true;
+    -- one copy of the feature record (bt_merge_deferred: the merge side waits for the clocks the
+    -- join side leaves a port free) instead of two: fewer block RAMs, docs/pl/core.md
+    ONE_COPY_G  : boolean := false;
     -- optional feature groups (count and bounding box are always built)
     FEAT_COG_G      : boolean := true;   -- sum_x, sum_y
     FEAT_WEIGHTED_G : boolean := true;   -- sum_w, sum_wx, sum_wy
@@ -65,7 +68,8 @@ entity bt_core is
     Dbg_Slot       : out slot_t;          -- first-pass output (labels)
     Dbg_QueueFull  : out std_logic;       -- a queue that must never fill did
     -- MONITOR_G (else 0): bit 0 feature-RAM port collision, 1 disjoint-set RAM port collision,
-    -- 2 a merge command in the clock of a MERGE's write, 3 a merge command's label above LABELS_G,
+    -- 2 a merge command in the clock of a MERGE's write (ONE_COPY_G: a command with the command
+    -- queue full), 3 a merge command's label above LABELS_G,
     -- 4 a queue sized never to fill has filled; each in the clock after the event
     Mon_Hazard     : out std_logic_vector(4 downto 0)
   );
@@ -101,6 +105,13 @@ architecture rtl of bt_core is
   signal fa_addr, fb_addr : natural range 0 to LABELS_G;
   signal fa_wr, fa_rd, fb_wr, fb_rd : std_logic_vector(FB_C - 1 downto 0);
   signal fb_we : std_logic;
+  signal j_rden : std_logic;
+  signal j_rdaddr : natural range 0 to LABELS_G;
+  signal mc_rel, mc_ready, ret_push : std_logic;
+  signal mc_rellabel, ret_label : label_t;
+  signal ra_addr, rb_addr : natural range 0 to LABELS_G;
+  signal ra_we, rb_we : std_logic;
+  signal ra_wr, rb_wr : std_logic_vector(FB_C - 1 downto 0);
   signal mc_cmd : mcmd_t;
   signal mc_label : label_t;
   signal m_region, m_frame : std_logic;
@@ -156,14 +167,17 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Slot => slot2, Out_Slot => slot5, Out_Feat => feat5);
 
   u_join_feat : entity work.bt_join_features
-    generic map (LABELS_G => LABELS_G, WIDTHS_G => WD_C)
+    generic map (LABELS_G => LABELS_G, WIDTHS_G => WD_C, ONE_COPY_G => ONE_COPY_G)
     port map (Clk => Clk, Rst => Rst, In_Slot => slot5, In_Feat => feat5, Wr_En => fa_we, Wr_Addr => fa_addr,
-              Wr_Data => fa_wr, Out_Slot => slot7, Out_NextSlot => slot6);
+              Wr_Data => fa_wr, Rd_En => j_rden, Rd_Addr => j_rdaddr, Rd_Data => fa_rd,
+              Out_Slot => slot7, Out_NextSlot => slot6);
 
+  -- two copies: port A is the join side's (writes only), port B the merge side's; one copy: both
+  -- ports are shared by bt_merge_deferred
   u_feature_ram : entity work.bt_ram_tdp
     generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1, MONITOR_G => MONITOR_G)
-    port map (Clk => Clk, A_Addr => fa_addr, A_We => fa_we, A_Wr => fa_wr, A_Rd => fa_rd,
-              B_Addr => fb_addr, B_We => fb_we, B_Wr => fb_wr, B_Rd => fb_rd, Hazard => mon(0));
+    port map (Clk => Clk, A_Addr => ra_addr, A_We => ra_we, A_Wr => ra_wr, A_Rd => fa_rd,
+              B_Addr => rb_addr, B_We => rb_we, B_Wr => rb_wr, B_Rd => fb_rd, Hazard => mon(0));
 
   u_track : entity work.bt_track_regions
     generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, FRAMES_G => FRAMES_G)
@@ -177,17 +191,35 @@ begin
               Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
 
   u_linked : entity work.bt_linked_labels
-    generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G, MONITOR_G => MONITOR_G)
+    generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G, MONITOR_G => MONITOR_G,
+                 ONE_COPY_G => ONE_COPY_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
               Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
-              Mc_Cmd => mc_cmd, Mc_Label => mc_label, Dbg => Dbg_LL, Mon_Hazard => mon(1));
+              Mc_Cmd => mc_cmd, Mc_Label => mc_label, Mc_Rel => mc_rel, Mc_RelLabel => mc_rellabel,
+              Mc_Ready => mc_ready, Ret_Push => ret_push, Ret_Label => ret_label,
+              Dbg => Dbg_LL, Mon_Hazard => mon(1));
 
-  u_merge : entity work.bt_merge_features
-    generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C, MONITOR_G => MONITOR_G)
-    port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Ram_Addr => fb_addr,
-              Ram_We => fb_we, Ram_Wr => fb_wr, Ram_Rd => fb_rd, Out_Region => m_region, Out_Frame => m_frame,
-              Out_Feat => m_feat, Mon_Hazard => mon(3 downto 2));
+  g_two : if not ONE_COPY_G generate
+    u_merge : entity work.bt_merge_features
+      generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C, MONITOR_G => MONITOR_G)
+      port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Ram_Addr => fb_addr,
+                Ram_We => fb_we, Ram_Wr => fb_wr, Ram_Rd => fb_rd, Out_Region => m_region, Out_Frame => m_frame,
+                Out_Feat => m_feat, Mon_Hazard => mon(3 downto 2));
+    ra_addr <= fa_addr; ra_we <= fa_we; ra_wr <= fa_wr;
+    rb_addr <= fb_addr; rb_we <= fb_we; rb_wr <= fb_wr;
+    mc_ready <= '1'; ret_push <= '0'; ret_label <= (others => '0');
+  else generate
+    u_merge : entity work.bt_merge_deferred
+      generic map (MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, WIDTHS_G => WD_C,
+                   DEPTH_G => cmdq_depth(MAX_W_G), MONITOR_G => MONITOR_G)
+      port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Mc_Rel => mc_rel,
+                Mc_RelLabel => mc_rellabel, Mc_Ready => mc_ready, Ret_Push => ret_push, Ret_Label => ret_label,
+                J_RdEn => j_rden, J_RdAddr => j_rdaddr, J_WrEn => fa_we, J_WrAddr => fa_addr,
+                J_WrData => fa_wr, A_Addr => ra_addr, A_We => ra_we, A_Wr => ra_wr, A_Rd => fa_rd,
+                B_Addr => rb_addr, B_We => rb_we, B_Wr => rb_wr, B_Rd => fb_rd,
+                Out_Region => m_region, Out_Frame => m_frame, Out_Feat => m_feat, Mon_Hazard => mon(3 downto 2));
+  end generate;
 
   -- per-frame queues: the filter configuration (from frame start) and the status flags (from frame end)
   track    <= not cfg_full;

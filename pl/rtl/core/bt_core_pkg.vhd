@@ -72,6 +72,9 @@ package bt_core_pkg is
   constant FRAMES_DEFAULT_C : positive := 16;  -- bt_core's FRAMES_G default
   function labels_for(max_w : positive) return positive;
   function join_for(max_w : positive) return positive;
+  -- the one-copy build's command queue (bt_merge_deferred): a row's runs, rounded up to a power of
+  -- two (only a row without free clocks for the merge side fills it; a full queue holds operations back)
+  function cmdq_depth(max_w : positive) return positive;
 
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
   function feat_bits(wd : feat_widths_t) return natural;
@@ -125,6 +128,9 @@ package bt_core_pkg is
 
   -- commands from bt_linked_labels to bt_merge_features
   type mcmd_t is (MC_NONE_S, MC_STORE_A_S, MC_STORE_B_S, MC_MERGE_S, MC_SEND_S, MC_MERGE_SEND_S, MC_FRAME_S);
+  -- a command as 3 bits (the one-copy build queues its commands in a block RAM)
+  function mcmd_pack(c : mcmd_t) return std_logic_vector;
+  function mcmd_unpack(v : std_logic_vector(2 downto 0)) return mcmd_t;
 
   -- states of the equivalence handling (thesis figure 3.8)
   type ll_state_t is (STARTUP_S, IDLE_S, CHECK_JOIN_S, CHECK_MASTERS_S, CHECK_MASTER_FLAGS_S, JOIN_FIN_MASTERS_S,
@@ -231,6 +237,11 @@ package body bt_core_pkg is
   function join_for(max_w : positive) return positive is
   begin
     return 2 ** bits_for(join_bound(max_w)) - 1;
+  end function;
+
+  function cmdq_depth(max_w : positive) return positive is
+  begin
+    return 2 ** bits_for(runs_bound(max_w));
   end function;
 
   function bits_for_u(n : unsigned) return natural is
@@ -472,6 +483,31 @@ package body bt_core_pkg is
     return (min_count => unsigned(v(127 downto 96)), max_count => unsigned(v(95 downto 64)),
             x0 => unsigned(v(63 downto 48)), y0 => unsigned(v(47 downto 32)),
             x1 => unsigned(v(31 downto 16)), y1 => unsigned(v(15 downto 0)));
+  end function;
+
+  function mcmd_pack(c : mcmd_t) return std_logic_vector is
+  begin
+    -- an if-chain: GHDL 2.0 writes a case on an enumeration without a default
+    if c = MC_STORE_A_S then return "001";
+    elsif c = MC_STORE_B_S then return "010";
+    elsif c = MC_MERGE_S then return "011";
+    elsif c = MC_SEND_S then return "100";
+    elsif c = MC_MERGE_SEND_S then return "101";
+    elsif c = MC_FRAME_S then return "110";
+    end if;
+    return "000";
+  end function;
+
+  function mcmd_unpack(v : std_logic_vector(2 downto 0)) return mcmd_t is
+  begin
+    if v = "001" then return MC_STORE_A_S;
+    elsif v = "010" then return MC_STORE_B_S;
+    elsif v = "011" then return MC_MERGE_S;
+    elsif v = "100" then return MC_SEND_S;
+    elsif v = "101" then return MC_MERGE_SEND_S;
+    elsif v = "110" then return MC_FRAME_S;
+    end if;
+    return MC_NONE_S;
   end function;
 
 end package body;

@@ -18,6 +18,7 @@ entity bt_core_top is
     JQ_DEPTH_G      : positive := join_for(MAX_W_G);  -- the worst-case bound
     FRAMES_G        : positive := FRAMES_DEFAULT_C;
     DS_RD_REG_G     : boolean  := true;
+    ONE_COPY_G      : boolean  := false;  -- one copy of the feature record (bt_core)
     FEAT_COG_G      : boolean := true;
     FEAT_WEIGHTED_G : boolean := true;
     FEAT_OCTAGON_G  : boolean := true;
@@ -95,7 +96,8 @@ begin
 
   u_core : entity work.bt_core
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_DEPTH_G => JQ_DEPTH_G,
-                 FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
+                 FRAMES_G => FRAMES_G, DS_RD_REG_G => DS_RD_REG_G, ONE_COPY_G => ONE_COPY_G,
+                 FEAT_COG_G => FEAT_COG_G, FEAT_WEIGHTED_G => FEAT_WEIGHTED_G,
                  FEAT_OCTAGON_G => FEAT_OCTAGON_G, FEAT_MOMENTS_G => FEAT_MOMENTS_G, MONITOR_G => MONITOR_G,
                  SIZE_CHECK_G => SIZE_CHECK_G)
     port map (Clk => Clk, Rst => rst_r, In_FrameValid => in_framevalid_r, In_LineValid => in_linevalid_r,

@@ -11,6 +11,11 @@
 -- whose other port belongs to bt_merge_features. The merge side only ever
 -- touches labels that are finished, this side only labels still growing, so the
 -- two copies agree on every label this side may read.
+-- With ONE_COPY_G there is no copy: this side reads the core's feature RAM
+-- (Rd_En, Rd_Addr, Rd_Data one clock later) and writes it, through
+-- bt_merge_deferred, which gives the merge side the clocks this side leaves
+-- free. Rd_En is '0' when the record would not be used (no group, a new label,
+-- or a label written in this clock or the next, which the bypass supplies).
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -20,7 +25,8 @@ use work.bt_core_pkg.all;
 entity bt_join_features is
   generic (
     LABELS_G : positive := 512;
-    WIDTHS_G : feat_widths_t
+    WIDTHS_G : feat_widths_t;
+    ONE_COPY_G : boolean := false  -- read the core's feature RAM instead of an own copy
   );
   port (
     Clk      : in  std_logic;
@@ -31,6 +37,10 @@ entity bt_join_features is
     Wr_En    : out std_logic;
     Wr_Addr  : out natural range 0 to LABELS_G;
     Wr_Data  : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    -- ONE_COPY_G: the read of the core's feature RAM (data in the next clock)
+    Rd_En    : out std_logic;
+    Rd_Addr  : out natural range 0 to LABELS_G;
+    Rd_Data  : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0) := (others => '0');
     -- the slot, in the clock its record is written, and the slot of the clock after
     Out_Slot     : out slot_t;
     Out_NextSlot : out slot_t
@@ -53,15 +63,26 @@ architecture rtl of bt_join_features is
   constant CB_C : natural := bits_for(LABELS_G - 1);
   signal wr_addr_i : natural range 0 to LABELS_G;
   signal c_raddr, c_waddr : natural range 0 to 2 ** CB_C - 1;
-  signal rd_data, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
+  signal ram_rd, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
   signal we : std_logic;
 begin
   c_raddr <= lab_addr(In_Slot.lab, 2 ** CB_C - 1);
 
-  u_ram : entity work.bt_ram_sdp
-    generic map (WIDTH_G => FB_C, DEPTH_G => 2 ** CB_C)
-    port map (Clk => Clk, Wr_En => we, Wr_Addr => c_waddr, Wr_Data => wr_data_i,
-              Rd_Addr => c_raddr, Rd_Data => rd_data);
+  g_copy : if not ONE_COPY_G generate
+    u_ram : entity work.bt_ram_sdp
+      generic map (WIDTH_G => FB_C, DEPTH_G => 2 ** CB_C)
+      port map (Clk => Clk, Wr_En => we, Wr_Addr => c_waddr, Wr_Data => wr_data_i,
+                Rd_Addr => c_raddr, Rd_Data => ram_rd);
+    Rd_En   <= '0';
+    Rd_Addr <= 0;
+  else generate
+    ram_rd <= Rd_Data;
+    -- the record is needed unless the bypass supplies it (sel1 / sel2 of the clock after next)
+    Rd_En <= '1' when In_Slot.gvalid = '1' and In_Slot.lab /= 0 and In_Slot.is_new = '0'
+                      and not (q_slot.gvalid = '1' and q_slot.lab = In_Slot.lab)
+                      and not (we = '1' and r_slot.lab = In_Slot.lab) else '0';
+    Rd_Addr <= lab_addr(In_Slot.lab, LABELS_G);
+  end generate;
 
   p_comb : process (all)
     variable base : std_logic_vector(FB_C - 1 downto 0);
@@ -94,7 +115,7 @@ begin
     if rising_edge(Clk) then
       q_slot  <= In_Slot;
       q_feat  <= In_Feat;
-      rd_q    <= rd_data;
+      rd_q    <= ram_rd;
       r_slot  <= q_slot;
       r_feat  <= q_feat;
       w1_v    <= we;

@@ -36,7 +36,10 @@ entity bt_linked_labels is
   generic (
     LABELS_G    : positive := 512;
     DS_RD_REG_G : boolean  := true;  -- register the disjoint-set RAM's words (see above)
-    MONITOR_G   : boolean  := false  -- the RAM's collision check as logic on Mon_Hazard
+    MONITOR_G   : boolean  := false; -- the RAM's collision check as logic on Mon_Hazard
+    -- the one-copy feature RAM (bt_merge_deferred): commands wait in a queue, so a label leaves for
+    -- the pool only when the queue has carried out the commands issued before it was freed
+    ONE_COPY_G  : boolean  := false
   );
   port (
     Clk        : in  std_logic;
@@ -57,6 +60,14 @@ entity bt_linked_labels is
     -- merge-features control
     Mc_Cmd     : out mcmd_t;
     Mc_Label   : out label_t;
+    -- ONE_COPY_G: the label freed in the command's clock (to the queue, beside the command), room
+    -- in the queue for an operation's commands (else no operation starts), and the labels the queue
+    -- returns to the pool
+    Mc_Rel     : out std_logic;
+    Mc_RelLabel : out label_t;
+    Mc_Ready   : in  std_logic := '1';
+    Ret_Push   : in  std_logic := '0';
+    Ret_Label  : in  label_t := (others => '0');
     Dbg        : out ll_debug_t;
     Mon_Hazard : out std_logic := '0'  -- MONITOR_G: the disjoint-set RAM's ports collided (bt_ram_tdp)
   );
@@ -248,6 +259,11 @@ architecture rtl of bt_linked_labels is
   -- returned-label queue
   signal fl_push, fl_valid, fl_pop, fl_full : std_logic;
   signal fl_din, fl_dout : std_logic_vector(LW_C - 1 downto 0);
+  -- the label freed in this clock (to the pool, or with ONE_COPY_G to the command queue)
+  signal rl_push : std_logic;
+  signal rl_lab  : std_logic_vector(LW_C - 1 downto 0);
+  signal mc_rel_r : std_logic := '0';
+  signal mc_rlab_r : label_t := (others => '0');
   signal jq_pop_i, fq_pop_i : std_logic;
   signal cmd_i : mcmd_t;
   signal cmd_lab_i : label_t;
@@ -266,6 +282,11 @@ begin
     generic map (WIDTH_G => LW_C, DEPTH_G => LABELS_G)
     port map (Clk => Clk, Rst => Rst, In_Push => fl_push, In_Data => fl_din, In_Full => fl_full,
               Out_Valid => fl_valid, Out_Data => fl_dout, Out_Pop => fl_pop, Level => open);
+
+  assert not ONE_COPY_G or DS_RD_REG_G
+    report "bt_linked_labels: ONE_COPY_G needs DS_RD_REG_G (bounded operations)" severity failure;
+  fl_push <= Ret_Push when ONE_COPY_G else rl_push;
+  fl_din  <= std_logic_vector(Ret_Label(LW_C - 1 downto 0)) when ONE_COPY_G else rl_lab;
 
   a_w <= a_q when DS_RD_REG_G else a_rd;
   b_w <= b_q when DS_RD_REG_G else b_rd;
@@ -286,6 +307,7 @@ begin
     variable cmd_lab  : label_t;
     variable rel      : std_logic;
     variable rel_lab  : label_t;
+    variable ret      : std_logic;
     variable jpop, fpop, disp : std_logic;
     variable jq_v, fq_v : std_logic;
     variable jq_d : std_logic_vector(31 downto 0);
@@ -322,50 +344,55 @@ begin
         end if;
       end procedure;
     begin
-      disp := '1';
-      -- a port is free when this clock does not write through it (a dispatching state reads nothing)
-      free := cmd /= MC_MERGE_S;
-      na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-      v.f_on_b := '0';
-      if jq_v = '1' then
-        jpop := '1';
-        v.ja := na;
-        v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
-        v.state := CHECK_JOIN_S;
-        if free and r.jh_new = '1' then
-          -- a new label is in no subset yet: no other access of this clock can touch it
-          if awe = '0' then
-            aa := na; awe := '1';
-            aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
-            v.state := IDLE_S;
-            -- with no further join-queue entry waiting, port B starts a finished label in the same
-            -- clock (a field of dots: a new label and a finished one every two clocks); a finished
-            -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
+      -- ONE_COPY_G: no operation starts while the command queue lacks room for its commands
+      if ONE_COPY_G and Mc_Ready = '0' then
+        v.state := IDLE_S;
+      else
+        disp := '1';
+        -- a port is free when this clock does not write through it (a dispatching state reads nothing)
+        free := cmd /= MC_MERGE_S;
+        na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+        v.f_on_b := '0';
+        if jq_v = '1' then
+          jpop := '1';
+          v.ja := na;
+          v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
+          v.state := CHECK_JOIN_S;
+          if free and r.jh_new = '1' then
+            -- a new label is in no subset yet: no other access of this clock can touch it
+            if awe = '0' then
+              aa := na; awe := '1';
+              aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+              v.state := IDLE_S;
+              -- with no further join-queue entry waiting, port B starts a finished label in the same
+              -- clock (a field of dots: a new label and a finished one every two clocks); a finished
+              -- label has no join left in the queue, and the new one is not it (it was in the pool)
+              if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
+                start_finished(true);
+              end if;
+            elsif bwe = '0' then
+              ba := na; bwe := '1';
+              bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+              v.state := IDLE_S;
+            end if;
+          elsif free and awe = '0' and bwe = '0' then
+            aa := na; ba := v.jb; v.rd_wait := WAIT_C;
+            v.state := CHECK_MASTERS_S;
+          end if;
+        elsif fq_v = '1' then
+          fpop := '1';
+          v.f := fq_l;
+          v.state := GET_FINISHED_S;
+          if free and r.fh_end = '0' then
+            if awe = '0' and bwe = '0' then
+              start_finished(false);
+            elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
               start_finished(true);
             end if;
-          elsif bwe = '0' then
-            ba := na; bwe := '1';
-            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
-            v.state := IDLE_S;
           end if;
-        elsif free and awe = '0' and bwe = '0' then
-          aa := na; ba := v.jb; v.rd_wait := WAIT_C;
-          v.state := CHECK_MASTERS_S;
+        else
+          v.state := IDLE_S;
         end if;
-      elsif fq_v = '1' then
-        fpop := '1';
-        v.f := fq_l;
-        v.state := GET_FINISHED_S;
-        if free and r.fh_end = '0' then
-          if awe = '0' and bwe = '0' then
-            start_finished(false);
-          elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
-            start_finished(true);
-          end if;
-        end if;
-      else
-        v.state := IDLE_S;
       end if;
     end procedure;
 
@@ -788,7 +815,8 @@ begin
               command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
             end if;
             free_label(r.f);
-            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1' then
+            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1'
+               and (not ONE_COPY_G or Mc_Ready = '1') then
               -- the next finished label is the previous element (a child too): its word is the one
               -- written now, so checkFinished goes on without a read (its store leaves after the
               -- wait clock that follows, not in the clock after this MERGE)
@@ -878,19 +906,24 @@ begin
         v.head_v := '0';
       end if;
     end if;
-    fl_push <= '0';
-    fl_din  <= (others => '0');
+    rl_push <= '0';
+    rl_lab  <= (others => '0');
     if rel = '1' then
-      fl_push <= '1';
-      fl_din  <= std_logic_vector(rel_lab(LW_C - 1 downto 0));
+      rl_push <= '1';
+      rl_lab  <= std_logic_vector(rel_lab(LW_C - 1 downto 0));
     elsif r.rel2_v = '1' then
-      fl_push <= '1';
-      fl_din  <= std_logic_vector(r.rel2(LW_C - 1 downto 0));
+      rl_push <= '1';
+      rl_lab  <= std_logic_vector(r.rel2(LW_C - 1 downto 0));
       v.rel2_v := '0';
     end if;
-    if Pool_Pop = '1' and (rel = '0' and r.rel2_v = '0') and r.in_use < LABELS_G then
+    if ONE_COPY_G then
+      ret := Ret_Push;
+    else
+      ret := rel or r.rel2_v;
+    end if;
+    if Pool_Pop = '1' and ret = '0' and r.in_use < LABELS_G then
       v.in_use := r.in_use + 1;
-    elsif Pool_Pop = '0' and (rel = '1' or r.rel2_v = '1') and r.in_use > 0 then
+    elsif Pool_Pop = '0' and ret = '1' and r.in_use > 0 then
       v.in_use := r.in_use - 1;
     end if;
     if r.state = STARTUP_S then
@@ -972,10 +1005,13 @@ begin
       end if;
       mc_cmd_r <= cmd_i;
       mc_lab_r <= cmd_lab_i;
+      mc_rel_r <= rl_push;
+      mc_rlab_r <= resize(unsigned(rl_lab), 16);
       if Rst = '1' then
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         mc_cmd_r <= MC_NONE_S;
+        mc_rel_r <= '0';
       end if;
     end if;
   end process;
@@ -987,5 +1023,7 @@ begin
   Pool_InUse <= to_unsigned(r.in_use, 16);
   Mc_Cmd     <= mc_cmd_r;
   Mc_Label   <= mc_lab_r;
+  Mc_Rel     <= mc_rel_r;
+  Mc_RelLabel <= mc_rlab_r;
   Dbg        <= dbg_i;
 end architecture;

@@ -1,0 +1,223 @@
+-- SPDX-License-Identifier: MIT
+-- bt_merge_deferred: the merge side of the one-copy feature RAM (bt_core's
+-- ONE_COPY_G). The join side keeps its read and its write of every clock; the
+-- merge side's commands (those of bt_merge_features) wait in a queue for a
+-- clock that leaves a port free, and are carried out one a clock in order:
+--   STORE_A / STORE_B  read the label's record into buffer A / B
+--   MERGE      write A merged with B to the label (not in the clock after a
+--              store's read: the buffer is loaded at the end of that clock)
+--   SEND       read the label's record and send it out
+--   MERGE_SEND send A merged with B out
+--   FRAME      send the frame-done marker out
+-- A command needing the RAM takes port A when the join side does not read,
+-- else port B when it does not write. Every output appears two clocks after its
+-- command is carried out, so outputs keep the order of their commands. A label
+-- freed beside a command goes back to the pool when that command is carried
+-- out, so no earlier command of the queue can find its record overwritten.
+-- Mc_Ready tells bt_linked_labels that the queue has room for the commands of
+-- an operation. The merge side only touches finished labels, the join side
+-- only growing ones, so their accesses never meet on one address. The x-y bias
+-- is removed at the output.
+-- Doc: docs/pl/core.md
+library ieee;
+use ieee.std_logic_1164.all;
+use ieee.numeric_std.all;
+use work.bt_core_pkg.all;
+
+entity bt_merge_deferred is
+  generic (
+    MAX_H_G   : positive := 1024;
+    LABELS_G  : positive := 512;
+    WIDTHS_G  : feat_widths_t;
+    DEPTH_G   : positive := 512;  -- command queue entries
+    ROOM_G    : positive := 32;   -- free entries an operation may need (Mc_Ready)
+    MONITOR_G : boolean := false  -- the simulation-only checks below as logic on Mon_Hazard
+  );
+  port (
+    Clk         : in  std_logic;
+    Rst         : in  std_logic;
+    -- from bt_linked_labels: a command and the label freed in the same clock
+    Mc_Cmd      : in  mcmd_t;
+    Mc_Label    : in  label_t;
+    Mc_Rel      : in  std_logic;
+    Mc_RelLabel : in  label_t;
+    Mc_Ready    : out std_logic;
+    Ret_Push    : out std_logic;   -- a freed label goes back to the pool
+    Ret_Label   : out label_t;
+    -- the join side (bt_join_features): a read (its data is A_Rd in the next clock) and a write
+    J_RdEn      : in  std_logic;
+    J_RdAddr    : in  natural range 0 to LABELS_G;
+    J_WrEn      : in  std_logic;
+    J_WrAddr    : in  natural range 0 to LABELS_G;
+    J_WrData    : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    -- the feature RAM (bt_ram_tdp)
+    A_Addr      : out natural range 0 to LABELS_G;
+    A_We        : out std_logic;
+    A_Wr        : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    A_Rd        : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    B_Addr      : out natural range 0 to LABELS_G;
+    B_We        : out std_logic;
+    B_Wr        : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    B_Rd        : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    Out_Region  : out std_logic;
+    Out_Frame   : out std_logic;
+    Out_Feat    : out feat_t;
+    -- MONITOR_G: bit 0 a command arrived with the queue full, bit 1 a command's label above
+    -- LABELS_G (each in the clock after); 0 in the synthesized build
+    Mon_Hazard  : out std_logic_vector(1 downto 0) := "00"
+  );
+end entity;
+
+architecture rtl of bt_merge_deferred is
+  constant FB_C : positive := feat_bits(WIDTHS_G);
+  constant LW_C : positive := bits_for(LABELS_G);
+  constant QW_C : positive := 3 + 2 * LW_C + 1;  -- command, label, freed flag, freed label
+  constant XB_C : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
+  type kind_t is (K_NONE, K_SEND, K_DATA, K_FRAME);
+
+  signal q_push, q_full, q_valid, q_pop : std_logic;
+  signal q_din, q_dout : std_logic_vector(QW_C - 1 downto 0);
+  signal q_level : unsigned(15 downto 0);
+  signal h_cmd : mcmd_t;
+  signal h_lab, h_rlab : label_t;
+  signal h_rel : std_logic;
+  signal go, on_a, on_b, uses_ram : std_logic;
+  signal ready_r : std_logic := '0';
+  -- the read carried out in the last clock: into buffer A / B, or for a SEND; on port B
+  signal rd_a_r, rd_b_r, rd_on_b_r : std_logic := '0';
+  signal buf_a, buf_b : feat_t := FEAT_ZERO_C;
+  signal merged, rd_feat : feat_t;
+  signal merged_v : std_logic_vector(FB_C - 1 downto 0);
+  signal s0_kind : kind_t := K_NONE;
+  signal s1_region, s1_frame : std_logic := '0';
+  signal s1_feat : feat_t := FEAT_ZERO_C;
+  signal ret_r : std_logic := '0';
+  signal ret_lab_r : label_t := (others => '0');
+begin
+  assert DEPTH_G > ROOM_G + 2 report "bt_merge_deferred: DEPTH_G must exceed ROOM_G + 2" severity failure;
+
+  -- the queue: every clock with a command or a freed label is one entry
+  q_push <= '1' when Mc_Cmd /= MC_NONE_S or Mc_Rel = '1' else '0';
+  q_din  <= std_logic_vector(Mc_RelLabel(LW_C - 1 downto 0)) & Mc_Rel
+            & std_logic_vector(Mc_Label(LW_C - 1 downto 0)) & mcmd_pack(Mc_Cmd);
+
+  u_queue : entity work.bt_fifo
+    generic map (WIDTH_G => QW_C, DEPTH_G => DEPTH_G)
+    port map (Clk => Clk, Rst => Rst, In_Push => q_push, In_Data => q_din, In_Full => q_full,
+              Out_Valid => q_valid, Out_Data => q_dout, Out_Pop => q_pop, Level => q_level);
+
+  h_cmd  <= mcmd_unpack(q_dout(2 downto 0));
+  h_lab  <= resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
+  h_rel  <= q_dout(LW_C + 3);
+  h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
+
+  -- the head is carried out when it needs no port or finds one free; a MERGE not in the clock after
+  -- a store's read (its buffer is loaded at the end of that clock)
+  uses_ram <= '1' when h_cmd = MC_STORE_A_S or h_cmd = MC_STORE_B_S or h_cmd = MC_MERGE_S
+                       or h_cmd = MC_SEND_S else '0';
+  go <= '1' when q_valid = '1' and (uses_ram = '0' or J_RdEn = '0' or J_WrEn = '0')
+                 and not (h_cmd = MC_MERGE_S and (rd_a_r = '1' or rd_b_r = '1')) else '0';
+  on_a <= go and uses_ram and not J_RdEn;
+  on_b <= go and uses_ram and J_RdEn;
+  q_pop <= go;
+
+  merged   <= feat_trim(feat_merge(buf_a, buf_b), WIDTHS_G);
+  merged_v <= feat_pack(merged, WIDTHS_G)(FB_C - 1 downto 0);
+  rd_feat  <= feat_unpack(B_Rd, WIDTHS_G) when rd_on_b_r = '1' else feat_unpack(A_Rd, WIDTHS_G);
+
+  -- the ports: the join side first; an unused port rests on entry 0 (label 0 is never written)
+  A_Addr <= J_RdAddr when J_RdEn = '1' else lab_addr(h_lab, LABELS_G) when on_a = '1' else 0;
+  A_We   <= '1' when on_a = '1' and h_cmd = MC_MERGE_S else '0';
+  A_Wr   <= merged_v;
+  B_Addr <= J_WrAddr when J_WrEn = '1' else lab_addr(h_lab, LABELS_G) when on_b = '1' else 0;
+  B_We   <= '1' when J_WrEn = '1' or (on_b = '1' and h_cmd = MC_MERGE_S) else '0';
+  B_Wr   <= J_WrData when J_WrEn = '1' else merged_v;
+
+  p_reg : process (Clk)
+    variable f : feat_t;
+  begin
+    if rising_edge(Clk) then
+      ready_r <= '1' when q_level < DEPTH_G - ROOM_G else '0';
+      rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S else '0';
+      rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S else '0';
+      rd_on_b_r <= on_b;
+      if rd_a_r = '1' then
+        buf_a <= rd_feat;
+      end if;
+      if rd_b_r = '1' then
+        buf_b <= rd_feat;
+      end if;
+      ret_r <= go and h_rel;
+      ret_lab_r <= h_rlab;
+      -- stage 0: what the command will send (an if-chain: see bt_merge_features)
+      if go = '1' and h_cmd = MC_SEND_S then
+        s0_kind <= K_SEND;
+      elsif go = '1' and h_cmd = MC_MERGE_SEND_S then
+        s0_kind <= K_DATA;
+      elsif go = '1' and h_cmd = MC_FRAME_S then
+        s0_kind <= K_FRAME;
+      else
+        s0_kind <= K_NONE;
+      end if;
+      -- stage 1: the output (a SEND's record is on the RAM's output now)
+      if s0_kind = K_SEND then
+        f := rd_feat;
+      else
+        f := merged;
+      end if;
+      if WIDTHS_G.xmy > 0 then
+        f.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
+        f.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
+      else
+        f.min_xmy := (others => '0');
+        f.max_xmy := (others => '0');
+      end if;
+      s1_feat   <= feat_trim(f, WIDTHS_G);
+      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
+      s1_frame  <= '1' when s0_kind = K_FRAME else '0';
+      if Rst = '1' then
+        ready_r <= '0';
+        rd_a_r <= '0';
+        rd_b_r <= '0';
+        ret_r <= '0';
+        s0_kind <= K_NONE;
+        s1_region <= '0';
+        s1_frame <= '0';
+      end if;
+    end if;
+  end process;
+
+  g_monitor : if MONITOR_G generate
+    p_monitor : process (Clk)
+    begin
+      if rising_edge(Clk) then
+        Mon_Hazard <= "00";
+        if q_push = '1' and q_full = '1' then
+          Mon_Hazard(0) <= '1';
+        end if;
+        if Mc_Cmd /= MC_NONE_S and Mc_Cmd /= MC_FRAME_S and Mc_Label > LABELS_G then
+          Mon_Hazard(1) <= '1';
+        end if;
+      end if;
+    end process;
+  else generate
+    Mon_Hazard <= "00";
+  end generate;
+
+  -- pragma translate_off
+  p_check : process (Clk)
+  begin
+    if rising_edge(Clk) then
+      assert not (q_push = '1' and q_full = '1')
+        report "bt_merge_deferred: a command arrived with the queue full" severity failure;
+    end if;
+  end process;
+  -- pragma translate_on
+
+  Mc_Ready  <= ready_r;
+  Ret_Push  <= ret_r;
+  Ret_Label <= ret_lab_r;
+  Out_Region <= s1_region;
+  Out_Frame  <= s1_frame;
+  Out_Feat   <= s1_feat;
+end architecture;
