@@ -37,6 +37,7 @@ class SynthConfig:
     features: str  # "thesis" (count, bbox, cog, moments) or "all"
     top: str = "bt_core_top"
     ds_rd_reg: bool = True  # bt_core's DS_RD_REG_G (False: the thesis' one-clock reads in the equivalence unit)
+    one_copy: bool = False  # bt_core's ONE_COPY_G (one copy of the feature record)
 
     @property
     def generics(self) -> dict:
@@ -48,13 +49,16 @@ class SynthConfig:
             g.update({"FEAT_WEIGHTED_G": "false", "FEAT_OCTAGON_G": "false"})
         if not self.ds_rd_reg:
             g["DS_RD_REG_G"] = "false"
+        if self.one_copy:
+            g["ONE_COPY_G"] = "true"
         return g
 
 
 CONFIGS = [SynthConfig(f"{s}x{s}-{f}", s, s, f) for f in ("thesis", "all") for s in (512, 1024, 2048, 4096)] + \
           [SynthConfig("1024x1024-thesis-ds1clk", 1024, 1024, "thesis", ds_rd_reg=False),
+           SynthConfig("1024x1024-thesis-onecopy", 1024, 1024, "thesis", one_copy=True),
            SynthConfig("zedboard-top-1023x1024", 1023, 1024, "all", top="bt_zed_top")]
-ECP5_CONFIGS = ("1024x1024-thesis", "1024x1024-thesis-ds1clk")  # placed and routed on the ECP5 proxy
+ECP5_CONFIGS = ("1024x1024-thesis", "1024x1024-thesis-ds1clk", "1024x1024-thesis-onecopy")  # placed and routed on the ECP5 proxy
 ECP5_SEEDS = (1, 2, 3)  # nextpnr placer seeds: the proxy reports their spread, not one lucky run
 SMOKE = [SynthConfig("8x5-all", 8, 5, "all"), SynthConfig("zedboard-top-30x20", 30, 20, "all", top="bt_zed_top")]
 

@@ -105,7 +105,6 @@ architecture rtl of bt_core is
   signal fa_addr, fb_addr : natural range 0 to LABELS_G;
   signal fa_wr, fa_rd, fb_wr, fb_rd : std_logic_vector(FB_C - 1 downto 0);
   signal fb_we : std_logic;
-  signal j_rden : std_logic;
   signal j_rdaddr : natural range 0 to LABELS_G;
   signal mc_rel, mc_ready, ret_push : std_logic;
   signal mc_rellabel, ret_label : label_t;
@@ -169,11 +168,11 @@ begin
   u_join_feat : entity work.bt_join_features
     generic map (LABELS_G => LABELS_G, WIDTHS_G => WD_C, ONE_COPY_G => ONE_COPY_G)
     port map (Clk => Clk, Rst => Rst, In_Slot => slot5, In_Feat => feat5, Wr_En => fa_we, Wr_Addr => fa_addr,
-              Wr_Data => fa_wr, Rd_En => j_rden, Rd_Addr => j_rdaddr, Rd_Data => fa_rd,
+              Wr_Data => fa_wr, Rd_Addr => j_rdaddr, Rd_Data => fa_rd,
               Out_Slot => slot7, Out_NextSlot => slot6);
 
-  -- two copies: port A is the join side's (writes only), port B the merge side's; one copy: both
-  -- ports are shared by bt_merge_deferred
+  -- two copies: port A is the join side's (writes only), port B the merge side's; one copy: port A
+  -- is the join side's read, port B its write and, in the clocks without one, the merge side's
   u_feature_ram : entity work.bt_ram_tdp
     generic map (WIDTH_G => FB_C, DEPTH_G => LABELS_G + 1, MONITOR_G => MONITOR_G)
     port map (Clk => Clk, A_Addr => ra_addr, A_We => ra_we, A_Wr => ra_wr, A_Rd => fa_rd,
@@ -215,10 +214,11 @@ begin
                    DEPTH_G => cmdq_depth(MAX_W_G), MONITOR_G => MONITOR_G)
       port map (Clk => Clk, Rst => Rst, Mc_Cmd => mc_cmd, Mc_Label => mc_label, Mc_Rel => mc_rel,
                 Mc_RelLabel => mc_rellabel, Mc_Ready => mc_ready, Ret_Push => ret_push, Ret_Label => ret_label,
-                J_RdEn => j_rden, J_RdAddr => j_rdaddr, J_WrEn => fa_we, J_WrAddr => fa_addr,
-                J_WrData => fa_wr, A_Addr => ra_addr, A_We => ra_we, A_Wr => ra_wr, A_Rd => fa_rd,
+                Pool_Pop => pool_pop, Pool_Label => pool_label,
+                J_WrEn => fa_we, J_WrAddr => fa_addr, J_WrData => fa_wr,
                 B_Addr => rb_addr, B_We => rb_we, B_Wr => rb_wr, B_Rd => fb_rd,
                 Out_Region => m_region, Out_Frame => m_frame, Out_Feat => m_feat, Mon_Hazard => mon(3 downto 2));
+    ra_addr <= j_rdaddr; ra_we <= '0'; ra_wr <= (others => '0');
   end generate;
 
   -- per-frame queues: the filter configuration (from frame start) and the status flags (from frame end)

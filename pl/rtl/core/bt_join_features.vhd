@@ -12,10 +12,11 @@
 -- touches labels that are finished, this side only labels still growing, so the
 -- two copies agree on every label this side may read.
 -- With ONE_COPY_G there is no copy: this side reads the core's feature RAM
--- (Rd_En, Rd_Addr, Rd_Data one clock later) and writes it, through
--- bt_merge_deferred, which gives the merge side the clocks this side leaves
--- free. Rd_En is '0' when the record would not be used (no group, a new label,
--- or a label written in this clock or the next, which the bypass supplies).
+-- through port A (Rd_Addr, Rd_Data one clock later) and writes it through port
+-- B, which bt_merge_deferred has in the clocks without a write. Rd_Addr rests
+-- on entry 0 (never written) when the record would not be used: no group, a
+-- new label, or a label written in this clock or the next, whose record the
+-- bypass supplies (port B may be writing it now).
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -38,7 +39,6 @@ entity bt_join_features is
     Wr_Addr  : out natural range 0 to LABELS_G;
     Wr_Data  : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
     -- ONE_COPY_G: the read of the core's feature RAM (data in the next clock)
-    Rd_En    : out std_logic;
     Rd_Addr  : out natural range 0 to LABELS_G;
     Rd_Data  : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0) := (others => '0');
     -- the slot, in the clock its record is written, and the slot of the clock after
@@ -64,7 +64,7 @@ architecture rtl of bt_join_features is
   signal wr_addr_i : natural range 0 to LABELS_G;
   signal c_raddr, c_waddr : natural range 0 to 2 ** CB_C - 1;
   signal ram_rd, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
-  signal we : std_logic;
+  signal we : std_logic := '0';  -- r_slot is written (a register: bt_merge_deferred decides on it)
 begin
   c_raddr <= lab_addr(In_Slot.lab, 2 ** CB_C - 1);
 
@@ -73,15 +73,14 @@ begin
       generic map (WIDTH_G => FB_C, DEPTH_G => 2 ** CB_C)
       port map (Clk => Clk, Wr_En => we, Wr_Addr => c_waddr, Wr_Data => wr_data_i,
                 Rd_Addr => c_raddr, Rd_Data => ram_rd);
-    Rd_En   <= '0';
     Rd_Addr <= 0;
   else generate
     ram_rd <= Rd_Data;
     -- the record is needed unless the bypass supplies it (sel1 / sel2 of the clock after next)
-    Rd_En <= '1' when In_Slot.gvalid = '1' and In_Slot.lab /= 0 and In_Slot.is_new = '0'
-                      and not (q_slot.gvalid = '1' and q_slot.lab = In_Slot.lab)
-                      and not (we = '1' and r_slot.lab = In_Slot.lab) else '0';
-    Rd_Addr <= lab_addr(In_Slot.lab, LABELS_G);
+    Rd_Addr <= lab_addr(In_Slot.lab, LABELS_G)
+               when In_Slot.gvalid = '1' and In_Slot.is_new = '0'
+                    and not (q_slot.gvalid = '1' and q_slot.lab = In_Slot.lab)
+                    and not (we = '1' and r_slot.lab = In_Slot.lab) else 0;
   end generate;
 
   p_comb : process (all)
@@ -100,11 +99,6 @@ begin
     else
       res := feat_merge(feat_unpack(base, WIDTHS_G), r_feat);
     end if;
-    if r_slot.gvalid = '1' and r_slot.lab /= 0 then
-      we <= '1';
-    else
-      we <= '0';
-    end if;
     wr_addr_i <= lab_addr(r_slot.lab, LABELS_G);
     c_waddr   <= lab_addr(r_slot.lab, 2 ** CB_C - 1);
     wr_data_i <= feat_pack(res, WIDTHS_G)(FB_C - 1 downto 0);
@@ -118,6 +112,7 @@ begin
       rd_q    <= ram_rd;
       r_slot  <= q_slot;
       r_feat  <= q_feat;
+      we      <= '1' when q_slot.gvalid = '1' and q_slot.lab /= 0 else '0';
       w1_v    <= we;
       w1_lab  <= r_slot.lab;
       w1_data <= wr_data_i;
@@ -130,6 +125,7 @@ begin
       if Rst = '1' then
         q_slot <= SLOT_NONE_C;
         r_slot <= SLOT_NONE_C;
+        we     <= '0';
         w1_v   <= '0';
         w2_v   <= '0';
         sel1   <= '0';

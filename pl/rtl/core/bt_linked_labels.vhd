@@ -244,6 +244,9 @@ architecture rtl of bt_linked_labels is
   -- closeGap went on with the next finished label, the child's previous element: its word is the one
   -- closeGap wrote (in ef), checkFinished needs no read (a chain of children that finish in list order)
   signal fwd_r, fwd_n : std_logic := '0';
+  -- ONE_COPY_G: the queue heads, valid and the command queue with room (registered: Mc_Ready stays
+  -- off the dispatch's paths)
+  signal jh_ok_r, jh_ok_n, fh_ok_r, fh_ok_n : std_logic := '0';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -344,55 +347,50 @@ begin
         end if;
       end procedure;
     begin
-      -- ONE_COPY_G: no operation starts while the command queue lacks room for its commands
-      if ONE_COPY_G and Mc_Ready = '0' then
-        v.state := IDLE_S;
-      else
-        disp := '1';
-        -- a port is free when this clock does not write through it (a dispatching state reads nothing)
-        free := cmd /= MC_MERGE_S;
-        na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-        v.f_on_b := '0';
-        if jq_v = '1' then
-          jpop := '1';
-          v.ja := na;
-          v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
-          v.state := CHECK_JOIN_S;
-          if free and r.jh_new = '1' then
-            -- a new label is in no subset yet: no other access of this clock can touch it
-            if awe = '0' then
-              aa := na; awe := '1';
-              aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
-              v.state := IDLE_S;
-              -- with no further join-queue entry waiting, port B starts a finished label in the same
-              -- clock (a field of dots: a new label and a finished one every two clocks); a finished
-              -- label has no join left in the queue, and the new one is not it (it was in the pool)
-              if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
-                start_finished(true);
-              end if;
-            elsif bwe = '0' then
-              ba := na; bwe := '1';
-              bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
-              v.state := IDLE_S;
-            end if;
-          elsif free and awe = '0' and bwe = '0' then
-            aa := na; ba := v.jb; v.rd_wait := WAIT_C;
-            v.state := CHECK_MASTERS_S;
-          end if;
-        elsif fq_v = '1' then
-          fpop := '1';
-          v.f := fq_l;
-          v.state := GET_FINISHED_S;
-          if free and r.fh_end = '0' then
-            if awe = '0' and bwe = '0' then
-              start_finished(false);
-            elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
+      disp := '1';
+      -- a port is free when this clock does not write through it (a dispatching state reads nothing)
+      free := cmd /= MC_MERGE_S;
+      na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+      v.f_on_b := '0';
+      if jq_v = '1' then
+        jpop := '1';
+        v.ja := na;
+        v.jb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
+        v.state := CHECK_JOIN_S;
+        if free and r.jh_new = '1' then
+          -- a new label is in no subset yet: no other access of this clock can touch it
+          if awe = '0' then
+            aa := na; awe := '1';
+            aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            v.state := IDLE_S;
+            -- with no further join-queue entry waiting, port B starts a finished label in the same
+            -- clock (a field of dots: a new label and a finished one every two clocks); a finished
+            -- label has no join left in the queue, and the new one is not it (it was in the pool)
+            if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               start_finished(true);
             end if;
+          elsif bwe = '0' then
+            ba := na; bwe := '1';
+            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            v.state := IDLE_S;
           end if;
-        else
-          v.state := IDLE_S;
+        elsif free and awe = '0' and bwe = '0' then
+          aa := na; ba := v.jb; v.rd_wait := WAIT_C;
+          v.state := CHECK_MASTERS_S;
         end if;
+      elsif fq_v = '1' then
+        fpop := '1';
+        v.f := fq_l;
+        v.state := GET_FINISHED_S;
+        if free and r.fh_end = '0' then
+          if awe = '0' and bwe = '0' then
+            start_finished(false);
+          elsif bwe = '0' and same_lab(aa, fq_l) = '0' then
+            start_finished(true);
+          end if;
+        end if;
+      else
+        v.state := IDLE_S;
       end if;
     end procedure;
 
@@ -446,6 +444,10 @@ begin
   begin
     -- read the queue heads here, so that they are in the sensitivity list of this process
     jq_v := r.jh_v; jq_d := r.jh_d; fq_v := r.fh_v; fq_l := r.fh_l;
+    if ONE_COPY_G then
+      -- no operation starts (and no chain goes on) while the command queue lacks room for its commands
+      jq_v := jh_ok_r; fq_v := fh_ok_r;
+    end if;
     v := r;
     acc_pend_v := acc_pend_r; acc_send_v := acc_send_r; m_acc0_v := m_acc0_r;
     acc_src_v := acc_src_r; acc_dst_v := acc_dst_r;
@@ -815,8 +817,7 @@ begin
               command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
             end if;
             free_label(r.f);
-            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1'
-               and (not ONE_COPY_G or Mc_Ready = '1') then
+            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1' then
               -- the next finished label is the previous element (a child too): its word is the one
               -- written now, so checkFinished goes on without a read (its store leaves after the
               -- wait clock that follows, not in the clock after this MERGE)
@@ -977,6 +978,8 @@ begin
     acc_pend_n <= acc_pend_v; acc_send_n <= acc_send_v; m_acc0_n <= m_acc0_v;
     acc_src_n <= acc_src_v; acc_dst_n <= acc_dst_v;
     fwd_n <= fwd_v;
+    jh_ok_n <= v.jh_v and Mc_Ready;
+    fh_ok_n <= v.fh_v and Mc_Ready;
   end process;
 
   -- the merge commands leave through a register: the disjoint-set RAM's output would otherwise
@@ -988,6 +991,7 @@ begin
       acc_pend_r <= acc_pend_n; acc_send_r <= acc_send_n; m_acc0_r <= m_acc0_n;
       acc_src_r <= lt(acc_src_n); acc_dst_r <= lt(acc_dst_n);
       fwd_r <= fwd_n;
+      jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -1010,6 +1014,7 @@ begin
       if Rst = '1' then
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
+        jh_ok_r <= '0'; fh_ok_r <= '0';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
       end if;

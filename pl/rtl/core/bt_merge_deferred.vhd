@@ -1,16 +1,17 @@
 -- SPDX-License-Identifier: MIT
 -- bt_merge_deferred: the merge side of the one-copy feature RAM (bt_core's
--- ONE_COPY_G). The join side keeps its read and its write of every clock; the
--- merge side's commands (those of bt_merge_features) wait in a queue for a
--- clock that leaves a port free, and are carried out one a clock in order:
+-- ONE_COPY_G). The join side reads through port A and writes through port B;
+-- the merge side's commands (those of bt_merge_features) wait in a queue for
+-- a clock in which the join side does not write, take port B then, and are
+-- carried out one a clock in order:
 --   STORE_A / STORE_B  read the label's record into buffer A / B
 --   MERGE      write A merged with B to the label (not in the clock after a
 --              store's read: the buffer is loaded at the end of that clock)
 --   SEND       read the label's record and send it out
 --   MERGE_SEND send A merged with B out
 --   FRAME      send the frame-done marker out
--- A command needing the RAM takes port A when the join side does not read,
--- else port B when it does not write. Every output appears two clocks after its
+-- Port B's owner is known from a register (the join side's write enable), so
+-- no decision of this clock reaches the RAM's address. Every output appears two clocks after its
 -- command is carried out, so outputs keep the order of their commands. A label
 -- freed beside a command goes back to the pool when that command is carried
 -- out, so no earlier command of the queue can find its record overwritten.
@@ -44,17 +45,14 @@ entity bt_merge_deferred is
     Mc_Ready    : out std_logic;
     Ret_Push    : out std_logic;   -- a freed label goes back to the pool
     Ret_Label   : out label_t;
-    -- the join side (bt_join_features): a read (its data is A_Rd in the next clock) and a write
-    J_RdEn      : in  std_logic;
-    J_RdAddr    : in  natural range 0 to LABELS_G;
+    -- the first pass takes a label from the pool (for the simulation check only)
+    Pool_Pop    : in  std_logic := '0';
+    Pool_Label  : in  label_t := (others => '0');
+    -- the join side's write (bt_join_features; its read has port A to itself)
     J_WrEn      : in  std_logic;
     J_WrAddr    : in  natural range 0 to LABELS_G;
     J_WrData    : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
-    -- the feature RAM (bt_ram_tdp)
-    A_Addr      : out natural range 0 to LABELS_G;
-    A_We        : out std_logic;
-    A_Wr        : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
-    A_Rd        : in  std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
+    -- port B of the feature RAM (bt_ram_tdp)
     B_Addr      : out natural range 0 to LABELS_G;
     B_We        : out std_logic;
     B_Wr        : out std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
@@ -78,13 +76,16 @@ architecture rtl of bt_merge_deferred is
   signal q_push, q_full, q_valid, q_pop : std_logic;
   signal q_din, q_dout : std_logic_vector(QW_C - 1 downto 0);
   signal q_level : unsigned(15 downto 0);
-  signal h_cmd : mcmd_t;
-  signal h_lab, h_rlab : label_t;
-  signal h_rel : std_logic;
-  signal go, on_a, on_b, uses_ram : std_logic;
+  -- the queue's head waits in registers (the decision then starts from flip-flops, not from the
+  -- queue's block-RAM output), with what it needs decoded
+  signal h_v, h_rel, h_ram, h_merge : std_logic := '0';
+  signal h_cmd : mcmd_t := MC_NONE_S;
+  signal h_lab, h_rlab : label_t := (others => '0');
+  signal q_cmd : mcmd_t;
+  signal go : std_logic;
   signal ready_r : std_logic := '0';
-  -- the read carried out in the last clock: into buffer A / B, or for a SEND; on port B
-  signal rd_a_r, rd_b_r, rd_on_b_r : std_logic := '0';
+  -- the read carried out in the last clock: into buffer A / B
+  signal rd_a_r, rd_b_r : std_logic := '0';
   signal buf_a, buf_b : feat_t := FEAT_ZERO_C;
   signal merged, rd_feat : feat_t;
   signal merged_v : std_logic_vector(FB_C - 1 downto 0);
@@ -106,31 +107,22 @@ begin
     port map (Clk => Clk, Rst => Rst, In_Push => q_push, In_Data => q_din, In_Full => q_full,
               Out_Valid => q_valid, Out_Data => q_dout, Out_Pop => q_pop, Level => q_level);
 
-  h_cmd  <= mcmd_unpack(q_dout(2 downto 0));
-  h_lab  <= resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
-  h_rel  <= q_dout(LW_C + 3);
-  h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
+  q_cmd <= mcmd_unpack(q_dout(2 downto 0));
+  q_pop <= q_valid and (not h_v or go);
 
   -- the head is carried out when it needs no port or finds one free; a MERGE not in the clock after
   -- a store's read (its buffer is loaded at the end of that clock)
-  uses_ram <= '1' when h_cmd = MC_STORE_A_S or h_cmd = MC_STORE_B_S or h_cmd = MC_MERGE_S
-                       or h_cmd = MC_SEND_S else '0';
-  go <= '1' when q_valid = '1' and (uses_ram = '0' or J_RdEn = '0' or J_WrEn = '0')
-                 and not (h_cmd = MC_MERGE_S and (rd_a_r = '1' or rd_b_r = '1')) else '0';
-  on_a <= go and uses_ram and not J_RdEn;
-  on_b <= go and uses_ram and J_RdEn;
-  q_pop <= go;
+  go <= '1' when h_v = '1' and (h_ram = '0' or J_WrEn = '0')
+                 and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1')) else '0';
 
   merged   <= feat_trim(feat_merge(buf_a, buf_b), WIDTHS_G);
   merged_v <= feat_pack(merged, WIDTHS_G)(FB_C - 1 downto 0);
-  rd_feat  <= feat_unpack(B_Rd, WIDTHS_G) when rd_on_b_r = '1' else feat_unpack(A_Rd, WIDTHS_G);
+  rd_feat  <= feat_unpack(B_Rd, WIDTHS_G);
 
-  -- the ports: the join side first; an unused port rests on entry 0 (label 0 is never written)
-  A_Addr <= J_RdAddr when J_RdEn = '1' else lab_addr(h_lab, LABELS_G) when on_a = '1' else 0;
-  A_We   <= '1' when on_a = '1' and h_cmd = MC_MERGE_S else '0';
-  A_Wr   <= merged_v;
-  B_Addr <= J_WrAddr when J_WrEn = '1' else lab_addr(h_lab, LABELS_G) when on_b = '1' else 0;
-  B_We   <= '1' when J_WrEn = '1' or (on_b = '1' and h_cmd = MC_MERGE_S) else '0';
+  -- port B: the join side's write, else the head's label (read while it waits: the label is finished,
+  -- the join side reads only growing ones)
+  B_Addr <= J_WrAddr when J_WrEn = '1' else lab_addr(h_lab, LABELS_G);
+  B_We   <= J_WrEn or (go and h_merge);
   B_Wr   <= J_WrData when J_WrEn = '1' else merged_v;
 
   p_reg : process (Clk)
@@ -138,9 +130,18 @@ begin
   begin
     if rising_edge(Clk) then
       ready_r <= '1' when q_level < DEPTH_G - ROOM_G else '0';
+      if h_v = '0' or go = '1' then
+        h_v    <= q_valid;
+        h_cmd  <= q_cmd;
+        h_lab  <= resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
+        h_rel  <= q_dout(LW_C + 3);
+        h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
+        h_ram  <= '1' when q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_MERGE_S
+                           or q_cmd = MC_SEND_S else '0';
+        h_merge <= '1' when q_cmd = MC_MERGE_S else '0';
+      end if;
       rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S else '0';
       rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S else '0';
-      rd_on_b_r <= on_b;
       if rd_a_r = '1' then
         buf_a <= rd_feat;
       end if;
@@ -177,6 +178,7 @@ begin
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then
         ready_r <= '0';
+        h_v <= '0';
         rd_a_r <= '0';
         rd_b_r <= '0';
         ret_r <= '0';
@@ -205,11 +207,42 @@ begin
   end generate;
 
   -- pragma translate_off
+  -- a label goes back to the pool only when no queued command names it, and no command names a label
+  -- that is in the pool
   p_check : process (Clk)
+    type count_t is array (0 to LABELS_G) of natural;
+    variable queued : count_t := (others => 0);
+    variable pooled : std_logic_vector(0 to LABELS_G) := (others => '0');
+    variable l : natural;
   begin
     if rising_edge(Clk) then
       assert not (q_push = '1' and q_full = '1')
         report "bt_merge_deferred: a command arrived with the queue full" severity failure;
+      if Rst = '1' then
+        queued := (others => 0);
+        pooled := (others => '0');
+      else
+        if Mc_Cmd /= MC_NONE_S and Mc_Cmd /= MC_FRAME_S and Mc_Label <= LABELS_G then
+          l := to_integer(Mc_Label);
+          assert pooled(l) = '0'
+            report "bt_merge_deferred: a command for label " & integer'image(l) & ", which is in the pool"
+            severity failure;
+          queued(l) := queued(l) + 1;
+        end if;
+        if go = '1' and h_cmd /= MC_NONE_S and h_cmd /= MC_FRAME_S then
+          queued(to_integer(h_lab)) := queued(to_integer(h_lab)) - 1;
+        end if;
+        if ret_r = '1' then
+          l := to_integer(ret_lab_r);
+          assert queued(l) = 0
+            report "bt_merge_deferred: label " & integer'image(l) & " returns to the pool before its commands"
+            severity failure;
+          pooled(l) := '1';
+        end if;
+        if Pool_Pop = '1' and Pool_Label <= LABELS_G then
+          pooled(to_integer(Pool_Label)) := '0';
+        end if;
+      end if;
     end if;
   end process;
   -- pragma translate_on
