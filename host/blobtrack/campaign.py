@@ -62,10 +62,11 @@ ZED_TIMING = CameraTiming(stall_prob=0.15, seed=5)  # an 85 MHz camera into the 
 
 
 def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
-              progress=None, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True) -> ClassResult:
+              progress=None, timing: CameraTiming = ZED_TIMING, build: dict | None = None) -> ClassResult:
+    """`build`: CoreSize's build options (ds_rd_reg, one_copy); the default build without."""
     h, w = images[0].shape
     res = ClassResult(name, w, h)
-    size = CoreSize(w, h, ds_rd_reg=ds_rd_reg)
+    size = CoreSize(w, h, **(build or {}))
     worst = -1
     for i in range(0, len(images), batch):
         chunk = images[i:i + batch]
@@ -94,13 +95,13 @@ def run_class(name: str, images: list[np.ndarray], out: Path, batch: int = 8,
 
 
 def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: int = 128,
-                       ds_rd_reg: bool = True) -> dict:
+                       build: dict | None = None) -> dict:
     """Hill climbing on a small image: mutations that raise label use or frame-done latency are kept."""
     rng = np.random.default_rng(seed)
     best = noise_binary(rng, w, h)
 
     def score(img):
-        fr = run_verilator([img], CFG, size=CoreSize(w, h, ds_rd_reg=ds_rd_reg))[0]
+        fr = run_verilator([img], CFG, size=CoreSize(w, h, **(build or {})))[0]
         want = run_frame(img, CFG)
         exact = sorted(map(region_key, want.regions)) == sorted(map(region_key, fr.regions))
         return (fr.status["max_labels"], fr.status["frame_done_latency"]), exact, fr.status
@@ -123,9 +124,10 @@ def adversarial_search(out: Path, iterations: int, seed: int, w: int = 126, h: i
 
 
 def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int, out: Path,
-                 seed: int = 1, timing: CameraTiming = ZED_TIMING, ds_rd_reg: bool = True,
+                 seed: int = 1, timing: CameraTiming = ZED_TIMING, build: dict | None = None,
                  structured: int = 0) -> dict:
     out.mkdir(parents=True, exist_ok=True)
+    size_opts = CoreSize(8, 8, **(build or {}))  # what the options build (for the report)
     rng = np.random.default_rng(seed)
     results = []
     from tqdm import tqdm
@@ -134,15 +136,15 @@ def run_campaign(n: int, sizes: list[tuple[int, int]], objects: int, search: int
     with tqdm(total=total, desc="campaign", unit="frame") as bar:
         for w, h in sizes:
             imgs = [noise_binary(rng, w, h) for _ in range(n)]
-            results.append(run_class("noise", imgs, out, progress=bar, timing=timing, ds_rd_reg=ds_rd_reg))
+            results.append(run_class("noise", imgs, out, progress=bar, timing=timing, build=build))
         if objects:
             imgs = [(random_objects(seed * 1000 + i).image >= 1).astype(np.uint8) * 255 for i in range(objects)]
-            results.append(run_class("objects", imgs, out, progress=bar, timing=timing, ds_rd_reg=ds_rd_reg))
+            results.append(run_class("objects", imgs, out, progress=bar, timing=timing, build=build))
     report = {"frames_per_size": n, "classes": [r.summary() for r in results],
               "camera": {"stall_prob": timing.stall_prob, "hblank": timing.hblank, "vblank": timing.vblank},
-              "ds_rd_reg": ds_rd_reg}
+              "ds_rd_reg": size_opts.ds_rd_reg, "one_copy": size_opts.is_one_copy}
     if search:
-        report["adversarial_search"] = adversarial_search(out, search, seed, ds_rd_reg=ds_rd_reg)
+        report["adversarial_search"] = adversarial_search(out, search, seed, build=build)
     if structured:
         from .stress import structured_search
 
@@ -160,7 +162,7 @@ def markdown(rep: dict) -> str:
     lines = ["# Measurement campaign (Verilator netlist, the default build: labels and join queue sized by the worst-case bounds)", "",
              (f"Camera: data-valid stall probability {rep['camera']['stall_prob']} per clock, line blanking "
              f"{rep['camera']['hblank']}, frame blanking {rep['camera']['vblank']} clocks. Core: DS_RD_REG_G = "
-             f"{str(rep.get('ds_rd_reg', True)).lower()}."), "",
+             f"{str(rep.get('ds_rd_reg', True)).lower()}, ONE_COPY_G = {str(rep.get('one_copy', False)).lower()}."), "",
              (f"{rep['frames_per_size']} salt-and-pepper frames per size (thesis: 5000). Mismatches against the "
              f"golden model: **{rep['mismatches']}**; overflowed frames: **{rep['overflows']}**; mismatches "
              f"without the overflow flag: **{sum(c['silent_mismatches'] for c in rep['classes'])}**."), "",
@@ -227,16 +229,19 @@ def plot(results: list[ClassResult], path: Path) -> None:
               help="Idle clocks of the camera stream (0.15: 85 MHz camera, 100 MHz core; 0: full load).")
 @click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
               help="Core built with the equivalence unit's RAM words registered (faster clock) or not.")
+@click.option("--one-copy/--two-copies", default=None,
+              help="One copy of the feature record (ONE_COPY_G) or two (default: the default build's).")
 @click.option("--structured", type=click.IntRange(0), default=0, show_default=True,
               help="Mutations of the structured search that aims at the queue bounds (blobtrack.stress).")
-def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg, structured) -> None:
+def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg, one_copy, structured) -> None:
     """Queue sizing, exactness and latency over many frames (JSON, Markdown, PNG)."""
     try:
         size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
     except ValueError:
         raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
+    build = {"ds_rd_reg": ds_rd_reg} | ({} if one_copy is None else {"one_copy": one_copy})
     rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5),
-                       ds_rd_reg, structured)
+                       build, structured)
     click.echo((Path(out) / "campaign.md").read_text())
     if rep["mismatches"] or rep["overflows"]:
         raise click.ClickException(f"{rep['mismatches']} mismatches, {rep['overflows']} overflowed frames")

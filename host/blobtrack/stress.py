@@ -131,7 +131,7 @@ def bounds(w: int) -> dict[str, int]:
 
 def run_stress(width: int, height: int, families: list[str], engine: str, alone: bool = True,
                labels: int | None = None, join_depth: int | None = None, ds_rd_reg: bool = True,
-               hblank: int = 1, one_copy: bool = False) -> list[dict]:
+               hblank: int = 1, one_copy: bool | None = None) -> list[dict]:
     """Each family image (alone, or all back to back) through `engine` with a beat every clock of a line
     and `hblank` clocks of line blanking (1: full load); a row per image with its peaks and verdict."""
     from .model import Config, region_key, run_frame
@@ -159,7 +159,7 @@ def run_stress(width: int, height: int, families: list[str], engine: str, alone:
 
 
 def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, labels: int | None = None,
-                join_depth: int | None = None, ds_rd_reg: bool = True, one_copy: bool = False) -> int:
+                join_depth: int | None = None, ds_rd_reg: bool = True, one_copy: bool | None = None) -> int:
     """The fewest clocks of line blanking (1-clock frame blanking) that make the frame exact and
     unflagged: a binary search; -1 when even `limit` does not."""
     from .model import Config, region_key, run_frame
@@ -198,8 +198,9 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--join-depth", type=click.IntRange(2), default=None, help="JQ_DEPTH_G (default: the default build's).")
 @click.option("--ds-rd-reg/--no-ds-rd-reg", default=True, show_default=True,
               help="The equivalence unit with its RAM words registered (the default build) or the thesis' timing.")
-@click.option("--one-copy", is_flag=True,
-              help="One copy of the feature record (ONE_COPY_G: fewer block RAMs; the merge side waits for free ports).")
+@click.option("--one-copy/--two-copies", default=None,
+              help="One copy of the feature record (ONE_COPY_G, the default build's) or two (more headroom at full "
+                   "load, 7 RAMB36 more at 1024²).")
 @click.option("--hblank", type=click.IntRange(1), default=None,
               help="Clocks of line blanking (default 1: full load).")
 @click.option("--guarantee", is_flag=True,

@@ -27,7 +27,7 @@ entity bt_tb_core is
     LABELS         : positive := 128;
     JQ_DEPTH       : positive := 32;
     DS_RD_REG      : natural := 1;   -- bt_core's DS_RD_REG_G
-    ONE_COPY       : natural := 0;   -- bt_core's ONE_COPY_G
+    ONE_COPY       : natural := 1;   -- bt_core's ONE_COPY_G
     SIZE_CHECK     : natural := 1;   -- bt_core's SIZE_CHECK_G (0: a build below the worst-case bound)
     THRESHOLD      : natural := 128;
     WEIGHT_OFFS    : natural := 0;

@@ -47,7 +47,7 @@ static void apply_config(bt_vsim *s) {
 
 // bt_core's Mon_Hazard bits (MONITOR_G): the checks GHDL runs as assertions
 static const char *const kHazards[5] = {"feature-RAM ports collided", "disjoint-set RAM ports collided",
-                                        "merge command in the clock of a MERGE's write",
+                                        "merge command in the clock of a MERGE's write (one copy: a command with the command queue full)",
                                         "merge command with a label above LABELS_G",
                                         "a queue sized never to fill has filled"};
 

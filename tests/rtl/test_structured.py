@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-"""Structured worst cases (blobtrack.stress, issue 15) on the default build, sized by the worst-case
+"""Structured worst cases (blobtrack.stress, issue 15) on the default build (one copy of the feature
+record), sized by the worst-case
 bounds: at full load every frame is exact or flagged, never silently wrong, and every family but the
 dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
 docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~4.9 clocks);
@@ -21,7 +22,7 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
     for r in rows:
         assert r["exact"] or r["flagged"], r
         assert r["labels_size"] == 1007 and r["join_size"] == 511  # the default build: the bounds
-        if r["family"] in SERVED_AT_FULL_LOAD or r["image"] == "dots p4":
+        if r["family"] in SERVED_AT_FULL_LOAD:
             assert r["exact"] and not r["flagged"], r
         if r["family"] == "comb" and "top" not in r["image"]:
             pitch = int(r["image"].split()[1][1:])
@@ -31,6 +32,10 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
             assert r["join"] <= join_bound(1023) and r["labels"] <= labels_bound(1023)
     by = {r["image"]: r for r in rows}
     assert by["stacked t1 p3"]["flagged"]  # needs the guarantee's idle clocks
+    # the one-copy build's merge side waits for clocks without a join-side write: a pitch-4 dot field
+    # (a write nearly every clock) is flagged at full load, exact with 9 % idle clocks (the two-copy
+    # build is exact there: tests/rtl/test_feature_copies.py)
+    assert by["dots p4"]["flagged"]
 
 
 def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():

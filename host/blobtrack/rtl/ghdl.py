@@ -82,8 +82,16 @@ class CoreSize:
     # more clocks per operation; False is the thesis' timing
     ds_rd_reg: bool = True
     # one copy of the feature record (bt_core's ONE_COPY_G): fewer block RAMs, the merge side waits
-    # for the clocks the join side leaves a port free
-    one_copy: bool = False
+    # for the clocks the join side does not write; None: the default, one copy unless ds_rd_reg is False
+    one_copy: bool | None = None
+
+    def __post_init__(self) -> None:
+        if self.one_copy and not self.ds_rd_reg:
+            raise ValueError("one copy of the feature record needs ds_rd_reg (bt_linked_labels' bounded operations)")
+
+    @property
+    def is_one_copy(self) -> bool:
+        return self.ds_rd_reg if self.one_copy is None else self.one_copy
 
     @property
     def n_labels(self) -> int:
@@ -216,7 +224,7 @@ def run_ghdl(images: list[np.ndarray], cfg: Config, timing: CameraTiming = Camer
         gen = {
             "LIST_FILE": str(d / "frames.lst"), "OUT_FILE": str(d / "out.txt"),
             "MAX_W": size.max_width, "MAX_H": size.max_height, "LABELS": size.n_labels, "JQ_DEPTH": size.n_join,
-            "DS_RD_REG": int(size.ds_rd_reg), "ONE_COPY": int(size.one_copy), "SIZE_CHECK": int(size.size_check),
+            "DS_RD_REG": int(size.ds_rd_reg), "ONE_COPY": int(size.is_one_copy), "SIZE_CHECK": int(size.size_check),
             "THRESHOLD": cfg.threshold, "WEIGHT_OFFS": int(cfg.weight == "offset"), "MIN_COUNT": cfg.min_count,
             "MAX_COUNT": min(cfg.max_count if cfg.max_count is not None else 2**31 - 1, 2**31 - 1),
             "ROI_X0": roi[0], "ROI_Y0": roi[1], "ROI_X1": min(roi[2], 65535), "ROI_Y1": min(roi[3], 65535),

@@ -36,7 +36,7 @@ def netlist(size: CoreSize, out: Path) -> Path:
         _run(["ghdl", "-a", "--std=08", f"--workdir={work}", str(ROOT / f)], work)
     gen = {"MAX_W_G": size.max_width, "MAX_H_G": size.max_height, "LABELS_G": size.n_labels,
            "JQ_DEPTH_G": size.n_join, "DS_RD_REG_G": str(size.ds_rd_reg).lower(),
-           "ONE_COPY_G": str(size.one_copy).lower(),
+           "ONE_COPY_G": str(size.is_one_copy).lower(),
            "SIZE_CHECK_G": str(size.size_check).lower(),
            "MONITOR_G": "true"}  # the simulation-only checks as logic: bt_vsim stops on a hazard
     res = _run(["ghdl", "--synth", "--std=08", f"--workdir={work}", *[f"-g{k}={v}" for k, v in gen.items()],
@@ -52,7 +52,7 @@ def build(size: CoreSize) -> Path:
         if shutil.which(tool) is None:
             raise SimulationError(f"{tool} is not installed (run `make setup`)")
     # -march=native: the cached model belongs to this CPU, so the CPU is part of its key
-    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, size.ds_rd_reg, size.one_copy, cpu_model())).encode()
+    key = repr((size.max_width, size.max_height, size.n_labels, size.n_join, size.ds_rd_reg, size.is_one_copy, cpu_model())).encode()
 
     def compile_model(tmp: Path) -> None:
         v = netlist(size, tmp)

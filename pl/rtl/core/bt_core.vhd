@@ -27,8 +27,9 @@ entity bt_core is
     -- the equivalence unit registers its RAM's words (faster clock, more clocks per operation)
     DS_RD_REG_G : boolean := true;
     -- one copy of the feature record (bt_merge_deferred: the merge side waits for the clocks the
-    -- join side leaves a port free) instead of two: fewer block RAMs, docs/pl/core.md
-    ONE_COPY_G  : boolean := false;
+    -- join side does not write) instead of two: 7 RAMB36 fewer at 1024², less headroom at full load
+    -- (docs/pl/core.md); false with DS_RD_REG_G = false
+    ONE_COPY_G  : boolean := true;
     -- optional feature groups (count and bounding box are always built)
     FEAT_COG_G      : boolean := true;   -- sum_x, sum_y
     FEAT_WEIGHTED_G : boolean := true;   -- sum_w, sum_wx, sum_wy

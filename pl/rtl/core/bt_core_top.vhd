@@ -18,7 +18,7 @@ entity bt_core_top is
     JQ_DEPTH_G      : positive := join_for(MAX_W_G);  -- the worst-case bound
     FRAMES_G        : positive := FRAMES_DEFAULT_C;
     DS_RD_REG_G     : boolean  := true;
-    ONE_COPY_G      : boolean  := false;  -- one copy of the feature record (bt_core)
+    ONE_COPY_G      : boolean  := true;  -- one copy of the feature record (bt_core)
     FEAT_COG_G      : boolean := true;
     FEAT_WEIGHTED_G : boolean := true;
     FEAT_OCTAGON_G  : boolean := true;

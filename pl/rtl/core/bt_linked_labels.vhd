@@ -287,7 +287,8 @@ begin
               Out_Valid => fl_valid, Out_Data => fl_dout, Out_Pop => fl_pop, Level => open);
 
   assert not ONE_COPY_G or DS_RD_REG_G
-    report "bt_linked_labels: ONE_COPY_G needs DS_RD_REG_G (bounded operations)" severity failure;
+    report "bt_linked_labels: ONE_COPY_G needs DS_RD_REG_G (bounded operations): build DS_RD_REG_G = false with ONE_COPY_G = false"
+    severity failure;
   fl_push <= Ret_Push when ONE_COPY_G else rl_push;
   fl_din  <= std_logic_vector(Ret_Label(LW_C - 1 downto 0)) when ONE_COPY_G else rl_lab;
 
