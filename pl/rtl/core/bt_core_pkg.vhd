@@ -87,6 +87,9 @@ package bt_core_pkg is
   -- keep only the significant bits of every unsigned field (x-y fields are left as they are), so
   -- that synthesis sees the upper bits as constants and removes their logic
   function feat_trim(f : feat_t; wd : feat_widths_t) return feat_t;
+  -- a record as it leaves the core: x-y without its bias (two's complement; 0 when the octagon is not
+  -- built), trimmed (bt_merge_features, bt_merge_deferred)
+  function feat_output(f : feat_t; wd : feat_widths_t; max_h : positive) return feat_t;
 
   constant FEAT_ZERO_C : feat_t := (others => (others => '0'));
 
@@ -509,6 +512,22 @@ package body bt_core_pkg is
     elsif v = "110" then return MC_FRAME_S;
     end if;
     return MC_NONE_S;
+  end function;
+
+  function feat_output(f : feat_t; wd : feat_widths_t; max_h : positive) return feat_t is
+    constant XB_C : positive := bits_for(4 * (max_h + 65535));  -- covers every biased x-y
+    variable r : feat_t := f;
+  begin
+    -- in integer arithmetic (x-y fits easily; GHDL 2.0 writes a 64-bit constant operand of a
+    -- subtraction as a Verilog string literal, which is a different number)
+    if wd.xmy > 0 then
+      r.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (max_h - 1), FW_C));
+      r.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (max_h - 1), FW_C));
+    else
+      r.min_xmy := (others => '0');
+      r.max_xmy := (others => '0');
+    end if;
+    return feat_trim(r, wd);
   end function;
 
 end package body;

@@ -70,7 +70,6 @@ architecture rtl of bt_merge_deferred is
   constant FB_C : positive := feat_bits(WIDTHS_G);
   constant LW_C : positive := bits_for(LABELS_G);
   constant QW_C : positive := 3 + 2 * LW_C + 1;  -- command, label, freed flag, freed label
-  constant XB_C : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
   type kind_t is (K_NONE, K_SEND, K_DATA, K_FRAME);
 
   signal q_push, q_full, q_valid, q_pop : std_logic;
@@ -166,14 +165,7 @@ begin
       else
         f := merged;
       end if;
-      if WIDTHS_G.xmy > 0 then
-        f.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
-        f.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
-      else
-        f.min_xmy := (others => '0');
-        f.max_xmy := (others => '0');
-      end if;
-      s1_feat   <= feat_trim(f, WIDTHS_G);
+      s1_feat   <= feat_output(f, WIDTHS_G, MAX_H_G);  -- without the x-y bias
       s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then

@@ -56,7 +56,6 @@ architecture rtl of bt_merge_features is
   signal s1_feat   : feat_t := FEAT_ZERO_C;
   signal merged    : feat_t;
   signal rd_feat   : feat_t;
-  constant XB_C    : positive := bits_for(4 * (MAX_H_G + 65535));  -- covers every biased x-y
 begin
   rd_feat <= feat_unpack(Ram_Rd, WIDTHS_G);
   merged  <= feat_trim(feat_merge(buf_a, rd_q), WIDTHS_G);
@@ -120,16 +119,7 @@ begin
       else
         f := merged;
       end if;
-      -- remove the bias in integer arithmetic (x-y fits easily; GHDL 2.0 writes a 64-bit constant
-      -- operand of a subtraction as a Verilog string literal, which is a different number)
-      if WIDTHS_G.xmy > 0 then
-        f.min_xmy := unsigned(to_signed(to_integer(f.min_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
-        f.max_xmy := unsigned(to_signed(to_integer(f.max_xmy(XB_C - 1 downto 0)) - (MAX_H_G - 1), FW_C));
-      else
-        f.min_xmy := (others => '0');  -- octagon not built
-        f.max_xmy := (others => '0');
-      end if;
-      s1_feat   <= feat_trim(f, WIDTHS_G);
+      s1_feat   <= feat_output(f, WIDTHS_G, MAX_H_G);  -- without the x-y bias
       s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then
