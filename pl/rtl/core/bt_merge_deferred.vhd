@@ -11,8 +11,9 @@
 --   MERGE_SEND send A merged with B out
 --   FRAME      send the frame-done marker out
 -- Port B's owner is known from a register (the join side's write enable), so
--- no decision of this clock reaches the RAM's address. Every output appears two clocks after its
--- command is carried out, so outputs keep the order of their commands. A label
+-- no decision of this clock reaches the RAM's address. Every output appears two
+-- clocks after its command is carried out, so outputs keep the order of their
+-- commands. A label
 -- freed beside a command goes back to the pool when that command is carried
 -- out, so no earlier command of the queue can find its record overwritten.
 -- Mc_Ready tells bt_linked_labels that the queue has room for the commands of
@@ -109,8 +110,8 @@ begin
   q_cmd <= mcmd_unpack(q_dout(2 downto 0));
   q_pop <= q_valid and (not h_v or go);
 
-  -- the head is carried out when it needs no port or finds one free; a MERGE not in the clock after
-  -- a store's read (its buffer is loaded at the end of that clock)
+  -- the head is carried out when it needs no port or finds port B free; a MERGE not in the clock
+  -- after a store's read (its buffer is loaded at the end of that clock)
   go <= '1' when h_v = '1' and (h_ram = '0' or J_WrEn = '0')
                  and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1')) else '0';
 
