@@ -190,7 +190,7 @@ begin
               Out_Valid => o_valid, Out_Dropped => o_dropped, Out_Feat => o_feat, Out_FrameDone => o_done,
               Out_Status => o_status, Mon_Hazard => mon_hazard);
 
-  -- a region and a frame-done never come in the same clock (bt_merge_features issues one command a clock)
+  -- a region and a frame-done never come in the same clock (the merge side carries out one command a clock)
   -- pragma translate_off
   p_check : process (s_axi_aclk)
   begin

@@ -6,7 +6,9 @@
 --   bt_preproc -> bt_first_pass -> bt_calc_features -> bt_join_features
 --        (line cache)     | join queue                      | records
 --                         v                                 v
---   bt_track_regions -> finished queue -> bt_linked_labels -> bt_merge_features -> bt_basic_filter
+--   bt_track_regions -> finished queue -> bt_linked_labels -> bt_merge_deferred -> bt_basic_filter
+-- (one feature RAM: the merge side's commands queued for the clocks without a join-side write;
+-- ONE_COPY_G = false: the join side's own copy and bt_merge_features)
 -- Sizes follow thesis equations 3.25-3.27 by default; the finished and
 -- round-robin queues hold every label, so they cannot overflow. A frame whose
 -- join queue or label pool ran out carries an overflow flag; no state is left

@@ -4,7 +4,7 @@
 -- feature RAM stores them packed with the widths of thesis equations 3.11-3.23
 -- (bt_feat_widths), so no stored sum can overflow for an image up to the
 -- maximum size. x-y is kept biased by (MaxHeight-1) inside the core so that all
--- fields are unsigned; bt_merge_features removes the bias at the output.
+-- fields are unsigned; the merge side removes the bias at the output (feat_output).
 -- Doc: docs/pl/core.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -130,7 +130,7 @@ package bt_core_pkg is
                                     tracked => '0', flags => FLAGS_NONE_C);
 
 
-  -- commands from bt_linked_labels to bt_merge_features
+  -- commands from bt_linked_labels to bt_merge_features / bt_merge_deferred
   type mcmd_t is (MC_NONE_S, MC_STORE_A_S, MC_STORE_B_S, MC_MERGE_S, MC_SEND_S, MC_MERGE_SEND_S, MC_FRAME_S);
   -- a command as 3 bits (the one-copy build queues its commands in a block RAM)
   function mcmd_pack(c : mcmd_t) return std_logic_vector;

@@ -12,7 +12,7 @@
 -- DS_RD_REG_G = false); the accumulator is merged into the master when that
 -- finishes; a chain of finished children that leave in list order is removed
 -- without reading each child's word (closeGap hands on the word it writes).
--- It drives bt_merge_features
+-- It drives bt_merge_features / bt_merge_deferred
 -- (store to buffer A/B, merge, send out) so that features are only ever merged
 -- between two finished labels, into the master, and returns labels to the
 -- free-label pool. Join-queue entries take priority over finished labels.
