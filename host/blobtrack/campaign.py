@@ -239,6 +239,8 @@ def campaign_cmd(n, sizes, objects, search, out, seed, stall_prob, ds_rd_reg, on
         size_list = [tuple(int(v) for v in s.lower().split("x")) for s in sizes.split(",") if s]
     except ValueError:
         raise click.BadParameter(f"{sizes!r} is not a list of WxH") from None
+    if one_copy and not ds_rd_reg:
+        raise click.UsageError("--one-copy needs --ds-rd-reg (the thesis timing builds two copies)")
     build = {"ds_rd_reg": ds_rd_reg} | ({} if one_copy is None else {"one_copy": one_copy})
     rep = run_campaign(n, size_list, objects, search, Path(out), seed, CameraTiming(stall_prob=stall_prob, seed=5),
                        build, structured)

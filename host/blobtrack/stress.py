@@ -211,6 +211,8 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
     the build's sizes and the bounds of docs/pl/core.md."""
     if guarantee and hblank is not None:
         raise click.UsageError("--guarantee and --hblank exclude each other")
+    if one_copy and not ds_rd_reg:
+        raise click.UsageError("--one-copy needs --ds-rd-reg (the thesis timing builds two copies)")
     hb = guarantee_hblank(width) if guarantee else (hblank or 1)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
                       join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb, one_copy=one_copy)

@@ -123,3 +123,11 @@ def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
     assert "pose error" in page and 'src="trajectories.png"' in page
 
 
+
+
+@pytest.mark.parametrize("cmd", [["stress", "--width", "126", "--height", "32", "--engine", "ghdl"],
+                                 ["campaign", "--frames", "1", "--sizes", "126x128", "--objects", "0",
+                                  "--search", "0"]], ids=["stress", "campaign"])
+def test_one_copy_with_the_thesis_timing_is_a_usage_error(cmd, tmp_path):
+    res = CliRunner().invoke(main, [*cmd, "--no-ds-rd-reg", "--one-copy"])
+    assert res.exit_code == 2 and "--one-copy needs --ds-rd-reg" in res.output
