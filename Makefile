@@ -6,7 +6,7 @@ STAMP := build/.setup-stamp
 APT_PACKAGES := ghdl-llvm yosys verilator qemu-system-arm gcc-arm-none-eabi libnewlib-arm-none-eabi \
                 device-tree-compiler cppcheck valgrind make python3-venv python3-dev g++ \
                 u-boot-tools bison flex bc mtools fdisk bmap-tools dpkg-dev libssl-dev libgnutls28-dev \
-                python3-setuptools uuid-dev xxd gcc-arm-linux-gnueabihf
+                python3-setuptools uuid-dev xxd gcc-arm-linux-gnueabihf iverilog
 PYTEST_ARGS ?=
 JOBS ?= 2
 

@@ -7,7 +7,7 @@ import pytest
 from blobtrack.rtl.files import RTL_FILES, TOP_FILES
 from blobtrack.workspace import ROOT
 
-SOURCES = [ROOT / f for f in RTL_FILES + TOP_FILES if not f.endswith("bt_zed_top.vhd")]
+SOURCES = [ROOT / f for f in RTL_FILES + TOP_FILES if "bt_zed_top" not in f]
 
 
 def _run(tmp_path, cam_ns, tests, expected):
@@ -33,4 +33,15 @@ def test_zed_pl_camera_at_85mhz(tmp_path, tests):
 
 
 def test_zed_pl_camera_faster_than_the_core_loses_words_counted(tmp_path):
-    _run(tmp_path, 4.0, ["camera_fifo_overflow_is_counted"], 1)
+    _run(tmp_path, 4.0, ["camera_fifo_overflow_is_counted", "pl_reset_while_the_camera_runs_clears_the_camera_side"],
+         2)
+
+
+PS7_TESTS = ["ps7_bursts_of_1_to_16_beats_are_served_beat_by_beat", "ps7_narrow_writes_change_only_their_bytes",
+             "ps7_reads_and_writes_in_flight_together_get_their_own_ids",
+             "ps7_burst_past_the_map_answers_every_beat_and_wraps", "a_write_burst_to_command_pops_once_per_beat"]
+
+
+def test_zed_pl_serves_the_ps7_axi3_port(tmp_path):
+    """The PS7's M_AXI_GP0 is AXI3 (IDs, bursts of 1..16 beats, narrow beats): tests/top/ps7_bfm.py."""
+    _run(tmp_path, 11.765, PS7_TESTS, len(PS7_TESTS))

@@ -69,7 +69,12 @@ def run_verilator(images: list[np.ndarray], cfg: Config, timing: CameraTiming = 
                   stats: dict | None = None, timeout: float = 3600.0) -> list[RtlFrame]:
     """Stream images back to back through the Verilator model; same results as run_ghdl."""
     size = size or default_size(images)
-    exe = build(size)
+    return run_harness(build(size), images, cfg, timing, size, commands, stats, timeout)
+
+
+def run_harness(exe: Path, images: list[np.ndarray], cfg: Config, timing: CameraTiming, size: CoreSize,
+                commands: list[str] | None, stats: dict | None, timeout: float) -> list[RtlFrame]:
+    """Run a compiled bt_vsim harness (the netlist's or the gates' model) on images."""
     run_root = build_dir() / "runs"
     run_root.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=run_root) as d:

@@ -87,7 +87,7 @@ architecture rtl of bt_axi_blob is
   signal r_control, r_threshold, r_weight, r_min, r_max, r_roi0, r_roi1, r_format : word_t;
   signal st_sticky : std_logic_vector(BT_STATUS_CAM_OVERFLOW_LSB_C downto BT_STATUS_FRAME_DONE_LSB_C) :=
     (others => '0');
-  signal irq_frame_st : std_logic := '0';
+  signal irq_frame_st, irq_region_q : std_logic := '0';
   signal cycles, cyc_start, cyc_end, frames, last_regions, dropped, rec_lost : unsigned(31 downto 0) :=
     (others => '0');
   signal frame_drops : unsigned(31 downto 0) := (others => '0');
@@ -473,7 +473,24 @@ begin
     end if;
   end process;
 
+  -- the interrupt lines leave from registers: irq_region's condition is a compare of the result stream's
+  -- state (which could glitch while it changes), so it is registered (a level interrupt one clock late is
+  -- harmless; it still falls before a read that follows the last pop can complete); irq_frame is the AND of
+  -- two registers of this clock, so that it falls in the clock the acknowledging write's response leaves
+  p_irq : process (s_axi_aclk)
+  begin
+    if rising_edge(s_axi_aclk) then
+      irq_region_q <= '0';
+      if kind /= BT_RESULT_KIND_NONE_C then
+        irq_region_q <= r_control(BT_CONTROL_IRQ_REGION_ENABLE_LSB_C);
+      end if;
+      if rst = '1' then
+        irq_region_q <= '0';
+      end if;
+    end if;
+  end process;
+
   test_pattern <= r_control(BT_CONTROL_TEST_PATTERN_LSB_C);
-  irq_region   <= r_control(BT_CONTROL_IRQ_REGION_ENABLE_LSB_C) when kind /= BT_RESULT_KIND_NONE_C else '0';
+  irq_region   <= irq_region_q;
   irq_frame    <= r_control(BT_CONTROL_IRQ_FRAME_ENABLE_LSB_C) and irq_frame_st;
 end architecture;

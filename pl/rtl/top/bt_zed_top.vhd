@@ -1,13 +1,15 @@
 -- SPDX-License-Identifier: MIT
 -- bt_zed_top: the XC7Z020 on the ZedBoard. PS7 (general-purpose master 0,
 -- FCLK0 = 100 MHz, IRQ_F2P[0] result available and [1] frame done, i.e. GIC
--- interrupt IDs 61 and 62 / shared peripheral interrupts 29 and 30), the AXI3
--- port narrowed to AXI4-Lite (IDs echoed, single beats), CAN0 through EMIO to
+-- interrupt IDs 61 and 62 / shared peripheral interrupts 29 and 30), its AXI3
+-- port (IDs, bursts: bt_zed_pl serves them beat by beat), CAN0 through EMIO to
 -- Pmod JA (TX, RX for a 3.3 V transceiver), I2C0 through EMIO to Pmod JA
 -- (open drain, for the camera sensor's window registers), and bt_zed_pl: the
 -- CameraLink base input from a DS90CR288A-class receiver on an FMC add-on
 -- crossed into the 100 MHz domain, Bayer, test pattern, bt_axi_blob.
--- Vendor primitives (PS7, BUFG, IOBUF) appear here and nowhere else.
+-- Vendor primitives (PS7, BUFG, IOBUF) appear here and nowhere else. The PS7's
+-- own pins (DDR, MIO, PS_CLK/PORB/SRSTB) are ports here, as Vivado wants them;
+-- bt_zed_top_open is this design without them, for the open flow (nextpnr).
 -- Doc: docs/pl/top.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -75,13 +77,18 @@ architecture rtl of bt_zed_top is
       IRQF2P : in std_logic_vector(19 downto 0);
       MAXIGP0ACLK : in std_logic;
       MAXIGP0ARADDR : out std_logic_vector(31 downto 0); MAXIGP0ARID : out std_logic_vector(11 downto 0);
+      MAXIGP0ARLEN : out std_logic_vector(3 downto 0); MAXIGP0ARSIZE : out std_logic_vector(1 downto 0);
+      MAXIGP0ARBURST : out std_logic_vector(1 downto 0);
       MAXIGP0ARPROT : out std_logic_vector(2 downto 0); MAXIGP0ARVALID : out std_logic; MAXIGP0ARREADY : in std_logic;
       MAXIGP0RDATA : in std_logic_vector(31 downto 0); MAXIGP0RID : in std_logic_vector(11 downto 0);
       MAXIGP0RRESP : in std_logic_vector(1 downto 0); MAXIGP0RLAST : in std_logic; MAXIGP0RVALID : in std_logic;
       MAXIGP0RREADY : out std_logic;
       MAXIGP0AWADDR : out std_logic_vector(31 downto 0); MAXIGP0AWID : out std_logic_vector(11 downto 0);
+      MAXIGP0AWLEN : out std_logic_vector(3 downto 0); MAXIGP0AWSIZE : out std_logic_vector(1 downto 0);
+      MAXIGP0AWBURST : out std_logic_vector(1 downto 0);
       MAXIGP0AWPROT : out std_logic_vector(2 downto 0); MAXIGP0AWVALID : out std_logic; MAXIGP0AWREADY : in std_logic;
       MAXIGP0WDATA : out std_logic_vector(31 downto 0); MAXIGP0WSTRB : out std_logic_vector(3 downto 0);
+      MAXIGP0WLAST : out std_logic; MAXIGP0WID : out std_logic_vector(11 downto 0);
       MAXIGP0WVALID : out std_logic; MAXIGP0WREADY : in std_logic;
       MAXIGP0BID : in std_logic_vector(11 downto 0); MAXIGP0BRESP : in std_logic_vector(1 downto 0);
       MAXIGP0BVALID : in std_logic; MAXIGP0BREADY : out std_logic;
@@ -103,7 +110,10 @@ architecture rtl of bt_zed_top is
   signal fclk_v, fclk_rst_v : std_logic_vector(3 downto 0);
   signal irq : std_logic_vector(19 downto 0) := (others => '0');
   signal araddr, awaddr : std_logic_vector(31 downto 0);
-  signal arid, awid, rid, bid : std_logic_vector(11 downto 0) := (others => '0');
+  signal arid, awid, rid, bid, wid : std_logic_vector(11 downto 0);
+  signal arlen, awlen : std_logic_vector(3 downto 0);
+  signal arsize, awsize, arburst, awburst : std_logic_vector(1 downto 0);
+  signal wlast, rlast : std_logic;
   signal arprot, awprot : std_logic_vector(2 downto 0);
   signal arvalid, arready, rvalid, rready, awvalid, awready, wvalid, wready, bvalid, bready : std_logic;
   signal rdata, wdata : std_logic_vector(31 downto 0);
@@ -120,11 +130,14 @@ begin
       DDRVRP => DDR_VRP, DDRWEB => DDR_WEB, MIO => FIXED_IO_MIO, PSCLK => FIXED_IO_PS_CLK,
       PSPORB => FIXED_IO_PS_PORB, PSSRSTB => FIXED_IO_PS_SRSTB,
       FCLKCLK => fclk_v, FCLKRESETN => fclk_rst_v, IRQF2P => irq, MAXIGP0ACLK => clk,
-      MAXIGP0ARADDR => araddr, MAXIGP0ARID => arid, MAXIGP0ARPROT => arprot, MAXIGP0ARVALID => arvalid,
+      MAXIGP0ARADDR => araddr, MAXIGP0ARID => arid, MAXIGP0ARLEN => arlen, MAXIGP0ARSIZE => arsize,
+      MAXIGP0ARBURST => arburst, MAXIGP0ARPROT => arprot, MAXIGP0ARVALID => arvalid,
       MAXIGP0ARREADY => arready, MAXIGP0RDATA => rdata, MAXIGP0RID => rid, MAXIGP0RRESP => rresp,
-      MAXIGP0RLAST => '1', MAXIGP0RVALID => rvalid, MAXIGP0RREADY => rready,
-      MAXIGP0AWADDR => awaddr, MAXIGP0AWID => awid, MAXIGP0AWPROT => awprot, MAXIGP0AWVALID => awvalid,
-      MAXIGP0AWREADY => awready, MAXIGP0WDATA => wdata, MAXIGP0WSTRB => wstrb, MAXIGP0WVALID => wvalid,
+      MAXIGP0RLAST => rlast, MAXIGP0RVALID => rvalid, MAXIGP0RREADY => rready,
+      MAXIGP0AWADDR => awaddr, MAXIGP0AWID => awid, MAXIGP0AWLEN => awlen, MAXIGP0AWSIZE => awsize,
+      MAXIGP0AWBURST => awburst, MAXIGP0AWPROT => awprot, MAXIGP0AWVALID => awvalid,
+      MAXIGP0AWREADY => awready, MAXIGP0WDATA => wdata, MAXIGP0WSTRB => wstrb, MAXIGP0WLAST => wlast,
+      MAXIGP0WID => wid, MAXIGP0WVALID => wvalid,
       MAXIGP0WREADY => wready, MAXIGP0BID => bid, MAXIGP0BRESP => bresp, MAXIGP0BVALID => bvalid,
       MAXIGP0BREADY => bready, EMIOCAN0PHYTX => can_tx, EMIOCAN0PHYRX => can_rx,
       EMIOI2C0SCLI => scl_i, EMIOI2C0SCLO => scl_o, EMIOI2C0SCLTN => scl_tn,
@@ -140,26 +153,21 @@ begin
 
   u_bufg_core : BUFG port map (I => fclk_v(0), O => clk);
   u_bufg_cam  : BUFG port map (I => cl_clk, O => cam_clk);
-  aresetn <= fclk_rst_v(0);
-
-  -- AXI3 to AXI4-Lite: the PS issues single-beat accesses here; IDs are returned with the response
-  p_ids : process (clk)
-  begin
-    if rising_edge(clk) then
-      if arvalid = '1' and arready = '1' then rid <= arid; end if;
-      if awvalid = '1' and awready = '1' then bid <= awid; end if;
-    end if;
-  end process;
+  aresetn <= fclk_rst_v(0);  -- FCLK_RESET0_N: bt_zed_pl synchronises it into each clock
 
   u_pl : entity work.bt_zed_pl
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_G => JQ_G, FIFO_G => 64,
                  BAYER_G => BAYER_G, BASE_ADDR_G => 16#43C00000#)
-    port map (Clk => clk, Rst_n => aresetn, s_axi_awaddr => awaddr, s_axi_awprot => awprot,
+    port map (Clk => clk, Rst_n => aresetn, s_axi_awid => awid, s_axi_awaddr => awaddr,
+              s_axi_awlen => "0000" & awlen,
+              s_axi_awsize => '0' & awsize, s_axi_awburst => awburst, s_axi_awprot => awprot,
               s_axi_awvalid => awvalid, s_axi_awready => awready, s_axi_wdata => wdata, s_axi_wstrb => wstrb,
-              s_axi_wvalid => wvalid, s_axi_wready => wready, s_axi_bresp => bresp, s_axi_bvalid => bvalid,
-              s_axi_bready => bready, s_axi_araddr => araddr, s_axi_arprot => arprot, s_axi_arvalid => arvalid,
-              s_axi_arready => arready, s_axi_rdata => rdata, s_axi_rresp => rresp, s_axi_rvalid => rvalid,
-              s_axi_rready => rready, Cam_Clk => cam_clk, Cam_Fval => cl_fval, Cam_Lval => cl_lval,
+              s_axi_wlast => wlast, s_axi_wvalid => wvalid, s_axi_wready => wready, s_axi_bid => bid,
+              s_axi_bresp => bresp, s_axi_bvalid => bvalid, s_axi_bready => bready, s_axi_arid => arid,
+              s_axi_araddr => araddr, s_axi_arlen => "0000" & arlen, s_axi_arsize => '0' & arsize,
+              s_axi_arburst => arburst, s_axi_arprot => arprot, s_axi_arvalid => arvalid,
+              s_axi_arready => arready, s_axi_rid => rid, s_axi_rdata => rdata, s_axi_rresp => rresp,
+              s_axi_rlast => rlast, s_axi_rvalid => rvalid, s_axi_rready => rready, Cam_Clk => cam_clk, Cam_Fval => cl_fval, Cam_Lval => cl_lval,
               Cam_Dval => cl_dval, Cam_Data => cl_data, Irq_Region => irq_region, Irq_Frame => irq_frame,
               Led => led);
 
