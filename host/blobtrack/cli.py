@@ -132,8 +132,9 @@ def rtl() -> None:
 
 @rtl.command("run")
 @frame_options
-@click.option("--engine", type=click.Choice(["ghdl", "verilator"]), default="ghdl", show_default=True,
-              help="ghdl: the VHDL with its checkers; verilator: the synthesized netlist, fast.")
+@click.option("--engine", type=click.Choice(["ghdl", "verilator", "gates"]), default="ghdl", show_default=True,
+              help="ghdl: the VHDL with its checkers; verilator: the synthesized netlist, fast; gates: what "
+                   "synth_xilinx maps for the XC7Z020, with checked cell models (slow to build).")
 @click.option("--hblank", type=click.IntRange(1), default=1, show_default=True, help="Line blanking, clocks.")
 @click.option("--vblank", type=click.IntRange(1), default=1, show_default=True, help="Frame blanking, clocks.")
 @click.option("--dv-delay", type=click.IntRange(0), default=0, show_default=True,
@@ -145,14 +146,14 @@ def rtl() -> None:
 def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engine, hblank, vblank,
             dv_delay, dv_skip, stall_prob, seed) -> None:
     """Stream IMAGES back to back through the simulated core and report their regions."""
-    from blobtrack.rtl import CameraTiming, SimulationError, run_ghdl, run_verilator
+    from blobtrack.rtl import CameraTiming, SimulationError, run_gates, run_ghdl, run_verilator
 
     cfg = make_config(threshold, weight, min_count, max_count, roi)
     loaded = load_images(images)
     timing = CameraTiming(hblank=hblank, vblank=vblank, dv_delay=dv_delay, dv_skip=dv_skip,
                           stall_prob=stall_prob, seed=seed)
     try:
-        runner = run_ghdl if engine == "ghdl" else run_verilator
+        runner = {"ghdl": run_ghdl, "verilator": run_verilator, "gates": run_gates}[engine]
         results = runner([img for _, img in loaded], cfg, timing)
     except SimulationError as exc:
         raise click.ClickException(str(exc)) from None

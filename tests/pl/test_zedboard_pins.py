@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: MIT
-"""bt_zed_top's pins and pl/constraints/zedboard.xdc agree; CAN0 and I2C0 reach Pmod JA through EMIO."""
+"""bt_zed_top's pins and pl/constraints/zedboard_pins.xdc agree; CAN0 and I2C0 reach Pmod JA through EMIO;
+zedboard_timing.xdc (Vivado) defines the core clock, the camera's input timing and the crossings."""
 import re
 
 from blobtrack.workspace import ROOT
 
 TOP = (ROOT / "pl/rtl/top/bt_zed_top.vhd").read_text()
-XDC = (ROOT / "pl/constraints/zedboard.xdc").read_text()
+XDC = (ROOT / "pl/constraints/zedboard_pins.xdc").read_text()
+TIMING = (ROOT / "pl/constraints/zedboard_timing.xdc").read_text()
 # Pmod JA of the ZedBoard (bank 13, 3.3 V): pin number -> package pin
 PMOD_JA = {1: "Y11", 2: "AA11", 3: "Y10", 4: "AA9", 7: "AB11", 8: "AB10", 9: "AB9", 10: "AA8"}
 
@@ -50,10 +52,10 @@ def test_every_clock_is_defined_and_the_crossings_are_bounded_both_ways():
     """The core clock (FCLK0 on the PS7 pin, 100 MHz) is defined, not only the camera's; the clock
     crossing is bounded by set_max_delay -datapath_only in both directions, and no set_clock_groups
     cuts those paths (in Vivado it would override them)."""
-    assert re.search(r"create_clock -name clk_fpga_0 -period 10\.0+ \[get_pins u_ps7/FCLKCLK\[0\]\]", XDC)
+    assert re.search(r"create_clock -name clk_fpga_0 -period 10\.0+ \[get_pins u_ps7/FCLKCLK\[0\]\]", TIMING)
     assert re.search(r"create_clock -name cl_clk -period [\d.]+ \[get_ports cl_clk\]", XDC)
     assert "u_ps7 : PS7" in TOP and "FCLKCLK => fclk_v" in TOP
-    lines = [ln for ln in XDC.splitlines() if not ln.lstrip().startswith("#")]
+    lines = [ln for ln in (XDC + TIMING).splitlines() if not ln.lstrip().startswith("#")]
     assert not any("set_clock_groups" in ln for ln in lines)
     delays = [ln for ln in lines if ln.startswith("set_max_delay")]
     assert any("-datapath_only" in ln and "-from [get_clocks cl_clk] -to [get_clocks clk_fpga_0]" in ln for ln in delays)
@@ -67,6 +69,18 @@ def test_pulls_are_written_as_both_flows_read_them():
     assert not any(re.search(r"PULLUP\s+true", ln, re.IGNORECASE) for ln in lines)
     for port in ("i2c_scl", "i2c_sda", "can_rx"):
         assert any(f"[get_ports {port}]" in ln and "PULLTYPE PULLUP" in ln for ln in lines), port
-    pulled = next(ln for ln in lines if "PULLTYPE PULLDOWN" in ln)
-    for port in ("cl_clk", "cl_fval", "cl_lval", "cl_dval", "cl_data[*]"):
-        assert port in pulled, port
+    for port in ["cl_clk", "cl_fval", "cl_lval", "cl_dval"] + [f"cl_data[{i}]" for i in range(24)]:
+        tgt = f"[get_ports {{{port}}}]" if "[" in port else f"[get_ports {port}]"
+        assert any(ln.endswith(tgt) and "PULLTYPE PULLDOWN" in ln for ln in lines), port
+
+
+def test_camera_inputs_have_io_registers_and_input_delays():
+    """DS90CR288A at 85 MHz (TI SNLS056G): RSRC and RHRC >= 3.5 ns, so the data change between 3.5 ns and
+    11.764 - 3.5 ns after the rising edge: set_input_delay -max 8.264 / -min 3.5, IOB registers."""
+    lines = [ln for ln in TIMING.splitlines() if not ln.lstrip().startswith("#")]
+    ports = "[get_ports {cl_fval cl_lval cl_dval cl_data[*]}]"
+    assert f"set_property IOB TRUE {ports}" in lines
+    assert f"set_input_delay -clock cl_clk -max 8.264 {ports}" in lines
+    assert f"set_input_delay -clock cl_clk -min 3.500 {ports}" in lines
+    period = float(re.search(r"create_clock -name cl_clk -period ([\d.]+)", XDC).group(1))
+    assert abs(period - 3.5 - 8.264) < 1e-3

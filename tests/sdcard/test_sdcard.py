@@ -88,11 +88,12 @@ def test_make_bitstream_names_what_is_missing(tmp_path):
     import os
     import sys
 
-    env = dict(os.environ, PATH="/usr/bin:/bin", NEXTPNR_XILINX_CHIPDB="", PRJXRAY_DB_DIR="")
+    env = dict(os.environ, PATH="/usr/bin:/bin", PRJXRAY="", PRJXRAY_DB="")
     res = subprocess.run([sys.executable, "-m", "blobtrack.flows.bitstream"], check=False, capture_output=True, text=True,
                          env=env, cwd=tmp_path)
     assert res.returncode == 2
-    for what in ("nextpnr-xilinx", "fasm2frames", "xc7frames2bit", "NEXTPNR_XILINX_CHIPDB", "PRJXRAY_DB_DIR", "Vivado"):
+    for what in ("nextpnr-himbaechel", "fasm2frames.py", "PRJXRAY", "PRJXRAY_DB", "zynq7/xc7z020clg484-1/part.yaml",
+                 "pl/vivado/build.tcl"):
         assert what in res.stderr, what
 
 

@@ -1,36 +1,41 @@
 # SPDX-License-Identifier: MIT
-"""The VHDL sources of pl/rtl/ in analysis order, grouped by what builds them.
+"""The VHDL sources of pl/rtl/ in analysis order, grouped by what builds them: read from
+pl/rtl/sources.txt, the one list (Vivado's pl/vivado/build.tcl reads it too).
 
 `python -m blobtrack.rtl.files` prints every file, one per line (used by `make lint`).
 """
 from __future__ import annotations
 
+from pathlib import Path
+
+SOURCES = Path(__file__).resolve().parents[3] / "pl" / "rtl" / "sources.txt"
+
+
+def _groups() -> dict[str, list[str]]:
+    groups: dict[str, list[str]] = {}
+    current = None
+    for line in SOURCES.read_text().splitlines():
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        if line.startswith("[") and line.endswith("]"):
+            current = groups.setdefault(line[1:-1], [])
+        elif current is None:
+            raise ValueError(f"{SOURCES}: {line} before the first [group]")
+        else:
+            current.append(line)
+    return groups
+
+
+_G = _groups()
 # the labelling core (bt_core_top), as the engines and the core's synthesis read it
-RTL_FILES = [
-    "pl/rtl/core/bt_core_pkg.vhd",
-    "pl/rtl/common/bt_fifo.vhd",
-    "pl/rtl/common/bt_ram_sdp.vhd",
-    "pl/rtl/common/bt_ram_tdp.vhd",
-    "pl/rtl/core/bt_preproc.vhd",
-    "pl/rtl/core/bt_first_pass.vhd",
-    "pl/rtl/core/bt_calc_features.vhd",
-    "pl/rtl/core/bt_join_features.vhd",
-    "pl/rtl/core/bt_track_regions.vhd",
-    "pl/rtl/core/bt_linked_labels.vhd",
-    "pl/rtl/core/bt_merge_features.vhd",
-    "pl/rtl/core/bt_merge_deferred.vhd",
-    "pl/rtl/core/bt_basic_filter.vhd",
-    "pl/rtl/core/bt_core.vhd",
-    "pl/rtl/core/bt_core_top.vhd",
-]
-# the AXI4-Lite wrapper on top of the core (with the camera line-width stage it instantiates)
-AXI_FILES = ["pl/rtl/axi/bt_regs_pkg.vhd", "pl/rtl/video/bt_line_width.vhd", "pl/rtl/axi/bt_axi_blob.vhd",
-             "pl/rtl/axi/bt_axi3_lite.vhd"]
-# camera input: clock crossing, Bayer to grey, test pattern
-VIDEO_FILES = ["pl/rtl/common/bt_reset_sync.vhd", "pl/rtl/video/bt_cdc_fifo.vhd", "pl/rtl/video/bt_bayer_grey.vhd", "pl/rtl/video/bt_test_pattern.vhd"]
+RTL_FILES = _G["core"]
+# the AXI wrappers on top of the core (with the camera line-width stage it instantiates)
+AXI_FILES = _G["axi"]
+# resets and camera input: reset synchroniser, clock crossing, Bayer to grey, test pattern
+VIDEO_FILES = _G["video"]
 # the ZedBoard top on top of all of them
-TOP_FILES = [*AXI_FILES, *VIDEO_FILES, "pl/rtl/top/bt_zed_pl.vhd", "pl/rtl/top/bt_zed_top.vhd",
-             "pl/rtl/top/bt_zed_top_open.vhd"]
+TOP_FILES = [*AXI_FILES, *VIDEO_FILES, *_G["top"]]
 ALL_FILES = [*RTL_FILES, *TOP_FILES]
 # simulation only: the PS7 and the vendor buffers replaced by models (bt_zed_top's testbench)
 PS7_SIM_FILES = ["pl/sim/ps7/bt_ps7_bfm_pkg.vhd", "pl/sim/ps7/PS7.vhd", "pl/sim/ps7/IOBUF.vhd", "pl/sim/ps7/BUFG.vhd",

@@ -94,6 +94,20 @@ def run_bench(frames: int = 3, ghdl: bool = True) -> None:
     click.echo(f"verilator netlist: {stats['clocks']} clocks, {len(imgs)} frames 1023x1024 in {stats['seconds']:.2f} s"
                f" simulated ({rate / 1e6:.2f} M clocks/s, {len(imgs) / stats['seconds']:.1f} frames/s; "
                f"{wall:.2f} s with I/O)")
+    # the gate-level engine (what synth_xilinx maps) at the size the test suite uses: a 1023-wide gate
+    # netlist takes far longer to compile than to simulate
+    from blobtrack.rtl import CoreSize, run_gates
+
+    small = [salt_pepper(s, 126, 128).image for s in range(8)]
+    size = CoreSize(126, 128)
+    t = time.perf_counter()
+    run_gates(small[:1], cfg, size=size)  # synthesis and compile (cached after the first run)
+    built = time.perf_counter() - t
+    stats = {}
+    run_gates(small, cfg, size=size, stats=stats)
+    rate = stats["clocks"] / stats["seconds"]
+    click.echo(f"gates (synth_xilinx netlist in Verilator, 126x128): {stats['clocks']} clocks, {len(small)} frames in "
+               f"{stats['seconds']:.2f} s ({rate / 1e3:.1f} k clocks/s; {built:.0f} s to map, compile and run the first)")
     if ghdl:
         t = time.perf_counter()
         res = run_ghdl(imgs[:1], cfg, check=False)

@@ -1,12 +1,16 @@
 -- SPDX-License-Identifier: MIT
--- bt_reset_sync: an active-low reset from another clock domain (the PS7's
--- FCLK_RESET0_N, which UG585 drives from the FPGA_RST_CTRL register, not in
--- step with FCLK) turned into a synchronous active-high reset of this clock:
--- STAGES_G registers (ASYNC_REG) sample it, so assertion and release both
--- reach the domain's flip-flops in the same clock, and the reset is held for
--- at least HOLD_G clocks after the input is released. Every register of the
--- domain then sees one clean reset edge, never a release that some of them
--- take a clock later than others.
+-- bt_reset_sync: a reset bridge. An active-low reset from another clock domain
+-- (the PS7's FCLK_RESET0_N, which UG585 drives from the FPGA_RST_CTRL
+-- register, not in step with FCLK) becomes the synchronous active-high reset
+-- of this clock: it is asserted at once (asynchronously, so a domain whose
+-- clock has stopped, like a camera that is unplugged, is in reset when its
+-- clock comes back) and released through STAGES_G registers (ASYNC_REG), so
+-- every register of the domain sees the release in the same clock; the
+-- output is held for HOLD_G more clocks. The stages clear asynchronously and
+-- take '1' at their input: they are not a shift register Yosys could map to
+-- an SRL16E (which a plain chain of registers becomes in synth_xilinx, and
+-- which would be a poor synchroniser: docs/pl/gates.md). The one
+-- asynchronous reset in the design; everything it drives resets synchronously.
 -- Doc: docs/pl/top.md
 library ieee;
 use ieee.std_logic_1164.all;
@@ -32,10 +36,18 @@ architecture rtl of bt_reset_sync is
   attribute ASYNC_REG : string;
   attribute ASYNC_REG of sync : signal is "TRUE";
 begin
-  p_sync : process (Clk)
+  p_sync : process (Clk, Rst_In_n)
+  begin
+    if Rst_In_n = '0' then
+      sync <= (others => '0');
+    elsif rising_edge(Clk) then
+      sync <= sync(STAGES_G - 2 downto 0) & '1';
+    end if;
+  end process;
+
+  p_hold : process (Clk)
   begin
     if rising_edge(Clk) then
-      sync <= sync(STAGES_G - 2 downto 0) & Rst_In_n;
       if sync(STAGES_G - 1) = '0' then
         hold <= HOLD_G;
         rst_q <= '1';
