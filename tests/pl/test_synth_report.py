@@ -105,9 +105,15 @@ def check_open_flow_top(netlist: dict) -> None:
         assert driver(cells, gate["connections"][pin][0])[1]["type"] in ("FDRE", "FDSE"), pin
     # FCLK_RESET0_N clears the stages of the two reset bridges (core and camera clock) and drives nothing
     # else; no stage became a shift register (an SRL16E is no synchroniser)
-    rst_users = readers[ps7["FCLKRESETN"][0]]
-    assert {cells[n]["type"] for n, _ in rst_users} == {"FDCE"} and {p for _, p in rst_users} == {"CLR"}, rst_users
-    assert len(rst_users) == 6, rst_users  # 3 stages in each domain
+    # (through the inverter that makes the active-low input an active-high clear)
+    sinks = []
+    for n, p in readers[ps7["FCLKRESETN"][0]]:
+        if cells[n]["type"] in ("INV", "LUT1"):
+            sinks += readers[cells[n]["connections"]["O"][0]]
+        else:
+            sinks.append((n, p))
+    assert {cells[n]["type"] for n, _ in sinks} == {"FDCE"} and {p for _, p in sinks} == {"CLR"}, sinks
+    assert len(sinks) == 6, sinks  # 3 stages in each domain
     assert not any(c["type"].startswith("SRL") for c in cells.values())
 
 

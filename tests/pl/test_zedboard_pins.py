@@ -84,3 +84,17 @@ def test_camera_inputs_have_io_registers_and_input_delays():
     assert f"set_input_delay -clock cl_clk -min 3.500 {ports}" in lines
     period = float(re.search(r"create_clock -name cl_clk -period ([\d.]+)", XDC).group(1))
     assert abs(period - 3.5 - 8.264) < 1e-3
+
+
+def test_the_vivado_script_reads_the_vhdl_and_both_constraint_files():
+    """Vivado reads the VHDL itself (so ASYNC_REG on the synchronisers survives, unlike in GHDL's Verilog),
+    in the order of pl/rtl/sources.txt, with the pins and the timing constraints; it refuses a bitstream
+    with negative slack."""
+    tcl = (ROOT / "pl/vivado/build.tcl").read_text()
+    assert "read_vhdl -vhdl2008" in tcl and "sources.txt" in tcl and "pl sim" not in tcl
+    assert "zedboard_pins.xdc" in tcl and "zedboard_timing.xdc" in tcl
+    assert "synth_design -top bt_zed_top -part $part" in tcl and "set part xc7z020clg484-1" in tcl
+    assert "get_timing_paths -delay_type max" in tcl and "get_timing_paths -delay_type min" in tcl and "exit 1" in tcl
+    for f, signals in (("pl/rtl/video/bt_cdc_fifo.vhd", "rgray_w1, rgray_w2, wgray_r1, wgray_r2, lgray_r1, lgray_r2"),
+                       ("pl/rtl/common/bt_reset_sync.vhd", "sync")):
+        assert f"attribute ASYNC_REG of {signals} : signal is \"TRUE\";" in (ROOT / f).read_text(), f

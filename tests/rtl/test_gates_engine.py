@@ -45,3 +45,15 @@ def test_gate_engine_reports_the_clocks_it_simulated():
     stats: dict = {}
     run_gates([salt_pepper(1, W, H).image] * 2, Config(threshold=128), size=GATE_SIZE, stats=stats)
     assert stats["clocks"] > 2 * H * W // 3 and stats["seconds"] > 0
+
+
+@pytest.mark.campaign
+def test_demo_scene_through_the_gate_netlist_at_752x480():
+    """`make campaign`: frames of the demo's scene (robots with LED markers on the thesis' 752x480
+    camera) through the gate netlist built for that size, equal to the golden model."""
+    from blobtrack.twin.scene import default_robots, render
+
+    robots = default_robots(752, 480, 3)
+    imgs = [render(robots, float(t), 752, 480, seed=t) for t in range(0, 40, 8)]
+    cfg = Config(threshold=100, weight="offset", min_count=2)
+    exact(imgs, cfg, run_gates(imgs, cfg, size=CoreSize(752, 480), timeout=14400))
