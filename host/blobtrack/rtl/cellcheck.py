@@ -7,8 +7,9 @@ bits the netlist ties to constants (and to what) — an Icarus Verilog testbench
 model and ours side by side with those parameters and constants, drives every other input bit at random
 (both ports of a block RAM on one clock, never the same row in one clock: the RAM's collision case is
 undefined), and compares every output bit the netlist uses on every clock. Unisim files: BT_XILINX_UNISIMS,
-else ../shared/vendor/xilinx-unisims beside the repository, else fetched from Xilinx/XilinxUnisimLibrary
-at the commit its SOURCE.md names (into build/xilinx-unisims).
+else ../shared/vendor/xilinx-unisims beside the repository, else the unmodified copy in
+pl/gates/xilinx-unisims/ (Apache 2.0, its LICENSE and SOURCE.md beside it), else fetched from
+Xilinx/XilinxUnisimLibrary at the commit SOURCE.md names (into build/xilinx-unisims).
 
 `python -m blobtrack.rtl.cellcheck NETLIST.json [...]` checks the sets of the given netlists.
 """
@@ -40,7 +41,7 @@ RARE = ("RST", "INJECT")  # reset-like inputs: set in one clock out of 16
 def unisims() -> Path:
     """The folder with Xilinx's RAMB18E1.v, RAMB36E1.v, DSP48E1.v and glbl.v."""
     for cand in (os.environ.get("BT_XILINX_UNISIMS"), ROOT.parent / "shared" / "vendor" / "xilinx-unisims",
-                 build_dir() / "xilinx-unisims"):
+                 ROOT / "pl" / "gates" / "xilinx-unisims", build_dir() / "xilinx-unisims"):
         if cand and all((Path(cand) / f).is_file() for f in UNISIM_FILES):
             return Path(cand)
     dest = build_dir() / "xilinx-unisims"
