@@ -32,7 +32,7 @@ demo: $(STAMP)
 	$(VENV)/bin/blobtrack demo --html
 
 test: lint
-	$(PY) -m pytest -n $(JOBS) --dist load $(PYTEST_ARGS) tests
+	$(PY) -m pytest -n $(JOBS) --dist loadgroup $(PYTEST_ARGS) tests
 
 lint: $(STAMP)
 	@bash scripts/lint.sh

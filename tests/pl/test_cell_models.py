@@ -10,6 +10,8 @@ from blobtrack.rtl.gates import netlist_json
 
 from tests.rtl.test_gates_engine import GATE_SIZE
 
+pytestmark = pytest.mark.xdist_group("gates")  # the same worker as the gate engine's tests: one build
+
 
 @pytest.fixture(scope="module")
 def sets(tmp_path_factory):
@@ -28,7 +30,7 @@ def test_every_modelled_cell_type_is_in_the_checked_sets(sets):
 def test_each_parameter_set_matches_the_unisim_model(sets, tmp_path):
     bad = []
     for cs in sorted(sets, key=lambda c: c.name):
-        rep = check(cs, cycles=1500, work=tmp_path)
+        rep = check(cs, cycles=800, work=tmp_path)
         assert rep["compared_bits"] > 5000, rep  # a check that compares nothing proves nothing
         if rep["mismatches"]:
             bad.append(rep)

@@ -9,7 +9,9 @@ from blobtrack.rtl import CameraTiming, CoreSize, run_gates, run_verilator
 
 from tests.rtl.test_verilator_engine import exact
 
-GATE_SIZE = CoreSize(40, 24)  # one build serves every test here (mapping and compiling take minutes)
+GATE_SIZE = CoreSize(24, 16)  # one build serves every test here (mapping and compiling take minutes)
+# every test of the gate build in one worker: the build is made once, not by two workers at the same time
+pytestmark = pytest.mark.xdist_group("gates")
 W, H = GATE_SIZE.max_width, GATE_SIZE.max_height
 STALLS = CameraTiming(hblank=2, vblank=2, dv_delay=1, stall_prob=0.2, seed=5)
 

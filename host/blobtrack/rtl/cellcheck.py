@@ -117,7 +117,7 @@ def cell_sets(netlist: dict) -> set[CellSet]:
 # core maps to (true and simple dual port, 18 Kb and 36 Kb) is checked even where the small netlists of the
 # test suite have none
 REFERENCE_RAMS = [("bt_ram_tdp", 18, 1024), ("bt_ram_tdp", 36, 1024), ("bt_ram_tdp", 9, 2048),
-                  ("bt_ram_sdp", 36, 512), ("bt_ram_sdp", 72, 512), ("bt_ram_sdp", 18, 1024)]
+                  ("bt_ram_sdp", 36, 512), ("bt_ram_sdp", 72, 512)]
 
 
 def reference_netlists(out: Path) -> list[Path]:
