@@ -26,8 +26,8 @@ static int bus_result(bt_sensor *s, int r) {
 }
 
 int bt_sensor_write_regs(bt_sensor *s, uint8_t reg, const uint16_t *v, unsigned n) {
-    uint8_t buf[1 + 2 * 8];
-    if (n == 0 || n > 8) return BT_SENSOR_RANGE;
+    uint8_t buf[1 + 2 * 7]; /* at most 15 bytes: one FIFO of the Zynq's I2C controller */
+    if (n == 0 || n > 7) return BT_SENSOR_RANGE;
     buf[0] = reg;
     for (unsigned i = 0; i < n; i++) buf[1 + 2 * i] = (uint8_t)(v[i] >> 8), buf[2 + 2 * i] = (uint8_t)v[i];
     return bus_result(s, s->bus->xfer(s->bus->ctx, s->addr, buf, 1 + 2 * n, NULL, 0));
