@@ -22,7 +22,8 @@ typedef struct { void *ctx; int (*xfer)(void *ctx, uint8_t addr, const uint8_t *
 typedef struct { uint32_t x0, y0, w, h; } bt_sensor_window;
 typedef struct bt_sensor bt_sensor;
 typedef struct {
-    const char *name; uint16_t chip_id; uint8_t addrs[4]; uint32_t full_w, full_h; uint32_t pixclk_hz;
+    const char *name; uint16_t chip_id; uint8_t addrs[4]; uint32_t full_w, full_h; uint32_t max_x0, max_y0;
+    uint32_t pixclk_hz;
     uint32_t gain_min_milli, gain_max_milli; uint32_t shutter_max_rows; uint32_t window_latency, exposure_latency;
     void *start, *write_window, *write_shutter, *gain_code, *write_gain, *row_clocks, *frame_rows, *min_hblank;
     uint32_t min_vblank, default_vblank; uint32_t frame_extra_clocks;

@@ -67,8 +67,10 @@ def expected_window(kind, x0, y0, w, h):
     starting at column 1, row 5; MT9P031: even column/row from 16, 54), size even, inside the frame;
     here: the smallest aligned window that covers the wanted one (clipped to the frame)."""
     fw, fh = (752, 480) if kind == MT9V034 else (2592, 1944)
+    # MTV-5: column start at most 752, row start at most 482 (image 751, 477; even: 750, 476)
+    mx, my = (750, 476) if kind == MT9V034 else (2590, 1942)
     x1, y1 = min(x0 + w - 1, fw - 1), min(y0 + h - 1, fh - 1)
-    ax0, ay0 = x0 // 2 * 2, y0 // 2 * 2
+    ax0, ay0 = min(x0 // 2 * 2, mx), min(y0 // 2 * 2, my)
     aw, ah = (x1 - ax0) // 2 * 2 + 2, (y1 - ay0) // 2 * 2 + 2
     return min(ax0, fw - aw), min(ay0, fh - ah), aw, ah
 

@@ -8,7 +8,7 @@ PS_CLK = 33_333_333  # CLK-1
 
 # CLK-4: the ZedBoard after U-Boot's SPL (ps7_init_gpl.c); CLK-5: QEMU's reset values
 ZEDBOARD = {"arm_pll": 40 << 12, "ddr_pll": 32 << 12, "io_pll": 30 << 12, "uart_clk": 0x1402,
-            "fpga0_clk": 0x00100A00, "arm_clk": 0x1F000200}
+            "fpga0_clk": 0x00100A00, "arm_clk": 0x1F000200, "clk_621": 1}
 QEMU_RESET = {"arm_pll": 0x0001A008, "ddr_pll": 0x0001A008, "io_pll": 0x0001A008, "uart_clk": 0x3F03,
               "can_clk": 0x00501903, "arm_clk": 0x1F000400}
 
@@ -37,6 +37,12 @@ def cpu_3x2x_hz(regs: dict) -> int:
     sel = ctrl >> 4 & 3
     pll = regs["ddr_pll"] if sel == 2 else regs["io_pll"] if sel == 3 else regs["arm_pll"]
     return pll_hz(pll) // ((ctrl >> 8 & 0x3F) or 1) // 2
+
+
+def cpu_1x_hz(regs: dict) -> int:
+    """CLK-8: CPU_1x = CPU_6x4x / 6 in 6:2:1 mode (CLK_621_TRUE bit 0 set, U-Boot's ps7_init writes 1), / 4 in
+    4:2:1 (Linux clkc.c: cpu_1x_div = cpu_div / (4 + 2 tmp))."""
+    return cpu_3x2x_hz(regs) * 2 // (6 if regs.get("clk_621", 1) & 1 else 4)
 
 
 def uart_divisors(ref: int, baud: int) -> tuple[int, int, int] | None:

@@ -21,6 +21,7 @@ uint32_t zynq_clk_ref_hz(const zynq_plls *p, uint32_t clk_ctrl, int two_dividers
 typedef struct { uint32_t cd, bdiv, baud; } zynq_uart_div;
 uint32_t zynq_uart_divisors(uint32_t ref_hz, uint32_t baud, zynq_uart_div *out);
 uint32_t zynq_can_clk_ctrl(uint32_t io_pll_hz);
+uint32_t zynq_cpu_1x_hz(const zynq_plls *p, uint32_t arm_clk_ctrl, uint32_t clk_621_true);
 typedef struct { uint32_t brp, tseg1, tseg2, sjw, bitrate, sample_permille; } xcan_timing;
 int xcan_bit_timing(uint32_t ref_hz, uint32_t bitrate, xcan_timing *t);
 """)
@@ -134,3 +135,13 @@ def test_no_can_clock_from_qemus_io_pll():
 def test_global_timer_rate_from_the_clock_tree():
     """CLK-7: 333.3 MHz on the ZedBoard (ARM PLL 1333 MHz / 2 / 2)."""
     assert abs(slcr.cpu_3x2x_hz(slcr.ZEDBOARD) - 333.33e6) < 1e4
+
+
+@pytest.mark.parametrize("regs", [slcr.ZEDBOARD, slcr.QEMU_RESET, {**slcr.ZEDBOARD, "clk_621": 0},
+                                  {**slcr.ZEDBOARD, "arm_clk": 0x1F000320}])
+def test_cpu_1x_the_i2c_controllers_clock(regs):
+    """CLK-8, I2C-1: the clock of the I2C controller; 111.1 MHz on the ZedBoard (666.7 MHz in 6:2:1)."""
+    got = LIB.zynq_cpu_1x_hz(plls(regs), regs["arm_clk"], regs.get("clk_621", 1))
+    assert got == slcr.cpu_1x_hz(regs)
+    if regs is slcr.ZEDBOARD:
+        assert abs(got - 111.11e6) < 1e4

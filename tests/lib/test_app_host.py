@@ -11,6 +11,7 @@ from cffi import FFI
 
 APP = ROOT / "ps_baremetal/app"
 SHIM = ROOT / "tests/lib/host/app_shim.c"
+MODEL = ROOT / "pl/sim/sensor"
 ffi = FFI()
 ffi.cdef("""
 typedef struct { uint32_t id; uint8_t dlc; uint8_t data[8]; } bt_can_frame;
@@ -28,12 +29,20 @@ typedef struct {
     uint64_t (*time_ns)(void *ctx);
     uint32_t (*uart_errors)(void *ctx);
     int (*camera_window)(void *ctx, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
+    const void *camera_i2c;
+    uint32_t camera_pixclk_hz;
 } bt_platform;
 typedef struct {
     uint32_t frames, regions, fifo_dropped, records_lost, cam_lost, frames_flagged, frames_untracked, poses, reinits;
     uint32_t can_tx, can_rx, can_unknown, can_tx_dropped, can_errors, can_bus_off, uart_errors, uart_overruns, tec, rec;
     uint32_t can_state, can_state_changes, can_init_failures, can_restarts;
+    uint32_t camera_errors;
 } bt_counters;
+typedef struct {
+    int kind; uint8_t addr; uint16_t pending[256]; uint16_t live[256]; uint32_t shutter_next, shutter_live;
+    uint32_t frames; uint32_t transactions, nacks, writes; uint32_t violations; uint8_t last_violation;
+} bt_sensor_model;
+bt_sensor_model *shim_sensor(int kind, uint8_t addr);
 bt_platform *shim_platform(void);
 int shim_init(uint32_t w, uint32_t h);
 int shim_poll(void);
@@ -95,9 +104,9 @@ def record_words(frame, flags=0, fifo_dropped=0, regions=2):
 
 @pytest.fixture
 def app():
-    lib = ffi.dlopen(str(shared_library("btapphost", [*SOURCES, *sorted((APP / "source").glob("*.c")), SHIM],
-                                        [*HEADERS, *sorted((APP / "include").glob("*.h"))],
-                                        [ROOT / "ps_baremetal/lib/include", APP / "include", ROOT / "ps_baremetal/include"])))
+    lib = ffi.dlopen(str(shared_library("btapphost", [*SOURCES, *sorted((APP / "source").glob("*.c")), SHIM, MODEL / "bt_sensor_model.c"],
+                                        [*HEADERS, *sorted((APP / "include").glob("*.h")), MODEL / "bt_sensor_model.h"],
+                                        [ROOT / "ps_baremetal/lib/include", APP / "include", ROOT / "ps_baremetal/include", MODEL])))
     ip, out, can, console_in = Ip(), [], [], bytearray()
     keep = {
         "ip_read": ffi.callback("uint32_t(void *, uint32_t)", lambda _c, off: ip.read(off)),
@@ -171,3 +180,88 @@ def test_a_parameter_the_platform_sets_is_refused_with_a_reason(app):
     assert reply[-1].startswith("ERR 8") and "platform" in reply[-1]
     assert app.console(b"set can_bitrate 1000000") == ["can_bitrate 1000000", "OK"]
     assert app.console(b"get can_bitrate") == ["can_bitrate 1000000", "OK"]
+
+
+V_PIXCLK = 26_660_000  # docs/camera.md MTV-8
+
+
+def record_at(frame, start, last, regions=2):
+    w = record_words(frame, regions=regions)
+    w[regs.RECORD_CYCLE_START_WORD], w[regs.RECORD_CYCLE_LAST_WORD], w[regs.RECORD_CYCLE_DONE_WORD] = start, last, last + 50
+    return w
+
+
+def frame_of(app, frame, leds, start, last, now):
+    """the IP's items of one frame (LED regions at leds, in the frame's coordinates), served at `now`"""
+    app.ip.regs[regs.address("cycle_counter")] = now
+    app.ip.items = [(regs.RESULT_KIND_REGION, region_words(x, y, frame)) for x, y in leds]
+    app.ip.items.append((regs.RESULT_KIND_FRAME, record_at(frame, start, last, len(leds))))
+    app.can.clear()
+    app.lib.shim_irq(0)
+    return [(i, d) for i, d in app.can if 0x100 <= i < 0x110]
+
+
+def pose_x_px(data):
+    """POSE_i.x (the DBC: bits 0..21, signed, 0.25 um) in 6 um pixels; None for a pose marked lost (bit 61:
+    it repeats the last known one)"""
+    bits = int.from_bytes(data, "little")
+    if bits >> 61 & 1:
+        return None
+    raw = bits & (1 << 22) - 1
+    return (raw - (1 << 22) if raw >> 21 else raw) * 0.25 / 6.0
+
+
+def test_the_camera_sensor_gets_exposure_and_gain_and_refuses_what_it_cannot_do(app):
+    """With a sensor on the platform's camera bus (the register-level MT9V034 model) the application finds it,
+    turns its automatic exposure off, and sets exposure (rows of the row time, docs/camera.md MTV-7) and gain
+    (R0x35 = 16 x gain, at most 4x: a larger gain is refused as out of range)."""
+    m = app.lib.shim_sensor(0, 0x48)
+    assert app.lib.shim_init(0, 0) == 0
+    assert any(ln.startswith("camera: MT9V034") for ln in app.out)
+    assert m.pending[0xAF] == 0 and m.pending[0x07] & 0x80  # AEC/AGC off, output on (MTV-4)
+    assert app.console(b"set exposure 4000") == ["exposure 4000", "OK"]
+    row = 640 + 61  # the IP's 640 columns, minimum horizontal blanking (690 - 640 < 61): MTV-6
+    assert m.pending[0x0B] == round(4000e-6 * V_PIXCLK / row)
+    assert app.console(b"set gain 2.5") == ["gain 2.5", "OK"] and m.pending[0x35] == 40
+    assert app.console(b"set gain 8")[-1].startswith("ERR 2") and m.pending[0x35] == 40
+    assert m.violations == 0 and app.lib.shim_counters().camera_errors == 0
+
+
+def test_a_sensor_window_is_used_for_the_frame_after_the_one_it_was_written_in(app):
+    """bt_sensor.h / MTV-9: the sensor latches its window when a frame's readout ends, so a window the
+    application writes after frame k's record applies from frame k + 2; the regions of frame k + 1 are
+    still in the old window's coordinates. A frame whose predecessor's record is missing, or whose window
+    write ended too close to the previous frame's end to tell, is reported and not tracked."""
+    m = app.lib.shim_sensor(0, 0x48)
+    app.ip.regs[regs.address("cycle_counter")] = 1000
+    assert app.lib.shim_init(0, 0) == 0
+    assert app.console(b"set robots 1") == ["robots 1", "OK"]
+    full = (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3])
+    assert full == (0, 0, 640, 480)
+    # frame 0: the full window; the robot's LEDs at x 300 and 310: the tracker initialises, asks for a window
+    frame_of(app, 0, [(300, 200), (310, 200)], 2000, 3000, 3100)
+    win_b = (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3])
+    assert win_b[2] == win_b[3] == 98 and win_b[0] % 2 == 0  # 2 roi_half + 1 = 97, aligned to 98 (MTV-5)
+    assert app.ip.regs[regs.address("roi_end")] == 97 | 97 << 16  # the IP takes the whole (sensor) frame
+    # frame 1 was read with the full window still (B was written after frame 0 had ended)
+    poses = frame_of(app, 1, [(300, 200), (310, 200)], 4000, 5000, 5100)
+    assert len(poses) == 1 and pose_x_px(poses[0][1]) == pytest.approx(305, abs=0.01)
+    # frame 2 was read with B: its regions are in B's coordinates
+    poses = frame_of(app, 2, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 6000, 7000, 7100)
+    assert len(poses) == 1 and pose_x_px(poses[0][1]) == pytest.approx(305, abs=0.01)
+    untracked = app.lib.shim_counters().frames_untracked
+    # a record lost (frame 4 follows frame 2): which window frame 4 had cannot be told
+    assert frame_of(app, 4, [(10, 10), (20, 10)], 10000, 11000, 11100) == []
+    assert app.lib.shim_counters().frames_untracked == untracked + 1
+    # frame 5: its predecessor's record is there (4, last pixel 11000); the window written at 11100 is
+    # younger than it: frame 5 used the one written at 7100
+    frame_of(app, 5, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 12000, 13000, 13100)
+    assert app.lib.shim_counters().frames_untracked == untracked + 1
+    # frame 6: the previous frame ended at 13000, the window was written at 13100 + ... (after it) and the
+    # one before at 11100: fine; now make a write land 100 clocks before a frame's end: ambiguous
+    app.ip.regs[regs.address("cycle_counter")] = 14900
+    assert app.console(b"set threshold 120") == ["threshold 120", "OK"]  # a configuration change writes the window
+    frame_of(app, 6, [(1, 1), (11, 1)], 14000, 15000, 15100)
+    frame_of(app, 7, [(1, 1), (11, 1)], 16000, 17000, 17100)
+    assert app.lib.shim_counters().frames_untracked == untracked + 2
+    assert m.violations == 0

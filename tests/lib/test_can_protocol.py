@@ -202,7 +202,7 @@ def second_decoder_param_reply(data: bytes) -> dict:
 
 
 INT_PARAMS = {"threshold", "weight", "min_count", "max_count", "roi", "line_width", "can_bitrate", "can_base",
-              "robots", "lost_limit", "roi_half"}  # docs/protocol.md: exact over CAN (command 12, int_value)
+              "robots", "lost_limit", "roi_half", "exposure"}  # docs/protocol.md: exact over CAN (command 12, int_value)
 
 
 def param_send(cfg, cmd, param, index, value=0.0):

@@ -20,12 +20,13 @@ VALID = {  # parameter: (values to set, what `get` prints back)
     "can_bitrate": (["500000"], "can_bitrate 500000"), "can_base": (["512"], "can_base 512"),
     "robots": (["16"], "robots 16"), "led_spacing": (["10", "30.5"], "led_spacing 10 30.5"),
     "lost_limit": (["7"], "lost_limit 7"), "roi_half": (["60"], "roi_half 60"),
+    "exposure": (["4000"], "exposure 4000"), "gain": (["2.5"], "gain 2.5"),
 }
 INVALID = {  # one out-of-range value set per parameter
     "threshold": ["256"], "weight": ["2"], "min_count": ["0"], "max_count": ["0"], "roi": ["5", "0", "4", "0"],
     "line_width": ["65536"], "distortion_c": ["1e6", "0"], "distortion_k": ["0.01"], "pixel_pitch": ["0"],
     "can_bitrate": ["123"], "can_base": ["288"], "robots": ["17"], "led_spacing": ["30", "10"],
-    "lost_limit": ["0"], "roi_half": ["3"],
+    "lost_limit": ["0"], "roi_half": ["3"], "exposure": ["0"], "gain": ["0.5"],
 }
 
 

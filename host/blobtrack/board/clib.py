@@ -38,7 +38,9 @@ typedef struct {
     double dist_cx, dist_cy, dist_k, pixel_pitch_um;
     uint32_t can_bitrate, can_base_id, robots;
     double led_spacing_min, led_spacing_max;
-    uint32_t lost_limit, roi_half, stream_poses, stream_regions, stream_frames, stream_timing;
+    uint32_t lost_limit, roi_half;
+    uint32_t exposure_us; double gain, gain_max;
+    uint32_t stream_poses, stream_regions, stream_frames, stream_timing;
     uint32_t fixed_params;
 } bt_config;
 typedef struct { int n; double v[4]; } bt_values;

@@ -13,13 +13,17 @@
 #include "bt_config.h"
 #include "bt_console.h"
 #include "bt_platform.h"
+#include "bt_sensor.h"
 #include "bt_track.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-enum { BT_APP_WINDOWS = 8, BT_APP_POINTS = BT_TRACK_MAX_POINTS, BT_APP_POLL_BYTES = 128 };
+/* BT_APP_SENSOR_MARGIN: clocks between the sensor's end of frame (its registers latch) and the IP's
+ * cycle counter at the frame's last pixel; a sensor write that completed within it of that pixel is
+ * ambiguous and its frame not tracked */
+enum { BT_APP_WINDOWS = 8, BT_APP_POINTS = BT_TRACK_MAX_POINTS, BT_APP_POLL_BYTES = 128, BT_APP_SENSOR_MARGIN = 256 };
 
 typedef enum {
     BT_APP_OK = 0,
@@ -32,6 +36,8 @@ typedef struct {
     bt_window w;              /* the tracker's window (undistorted pixels) */
     uint32_t sx0, sy0;        /* where it lies on the sensor: moved by the lens distortion (same size) */
     uint32_t readout;         /* 1: the camera's readout window (frames of its size), 0: the IP's ROI */
+    uint32_t sensor;          /* 1: written to the image sensor: in effect from the frame after the one
+                                 during whose readout the write completed (bt_sensor.h) */
 } bt_app_window;
 
 typedef struct {
@@ -52,6 +58,10 @@ typedef struct {
                                              so a receiver counts only lost frames, not re-initialisations) */
     uint32_t last_latency;                /* the last frame record's frame-done latency, clocks */
     uint32_t can_up;                      /* the platform's CAN controller is on the bus */
+    bt_sensor sensor;                     /* the camera's image sensor, when has_sensor */
+    int has_sensor;
+    int have_prev;                        /* a frame record was seen: prev_frame, prev_cycle_last */
+    uint32_t prev_frame, prev_cycle_last;
 } bt_app;
 
 bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_width, uint32_t image_height);

@@ -65,13 +65,27 @@ static void clip_to_roi(const bt_config *c, bt_window *w) {
     w->x0 = x0, w->y0 = y0, w->x1 = x1, w->y1 = y1;
 }
 
+static void camera_say(bt_app *a, const char *what, int status) {
+    char buf[120];
+    size_t n = 0;
+    for (const char *p = "camera: "; *p; p++) buf[n++] = *p;
+    for (const char *p = what; *p && n < 80; p++) buf[n++] = *p;
+    if (status == BT_SENSOR_BUS) {
+        for (const char *p = " (I2C: "; *p; p++) buf[n++] = *p;
+        for (const char *p = bt_i2c_status_name(a->sensor.last_i2c); *p && n < 114; p++) buf[n++] = *p;
+        buf[n++] = ')';
+    }
+    buf[n++] = '\n';
+    console_write(a, buf, n);
+}
+
 static void write_window(bt_app *a) {
     bt_window w, seen; /* the tracker's window; what the IP or the camera is asked to look at */
     bt_track_window(&a->trk, &w);
     seen = w;
     if (roi_restricts(a)) clip_to_roi(&a->cfg, &seen);
     uint32_t sx0 = seen.x0, sy0 = seen.y0;
-    const uint32_t wl = seen.x1 - seen.x0 + 1, hl = seen.y1 - seen.y0 + 1;
+    uint32_t wl = seen.x1 - seen.x0 + 1, hl = seen.y1 - seen.y0 + 1;
     if (w.target >= 0 && a->cfg.dist_k != 0) {
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
         double xd, yd;
@@ -79,10 +93,23 @@ static void write_window(bt_app *a) {
         sx0 = shifted(xd, wl, a->ip_width);
         sy0 = shifted(yd, hl, a->ip_height);
     }
-    uint32_t readout = 0;
-    if (a->plat->camera_window &&
-        a->plat->camera_window(a->plat->ctx, sx0, sy0, sx0 + wl - 1, sy0 + hl - 1) == 0)
+    uint32_t readout = 0, sensor = 0;
+    if (a->has_sensor) {
+        /* the sensor reads the aligned window that covers it (bt_sensor_set_window) */
+        const bt_sensor_window want = {sx0, sy0, wl, hl};
+        bt_sensor_window got;
+        const int r = bt_sensor_set_window(&a->sensor, &want, &got);
+        if (r != BT_SENSOR_OK) { /* the sensor keeps reading the window it had: no new entry */
+            a->cnt.camera_errors++;
+            camera_say(a, "window not written", r);
+            return;
+        }
+        sx0 = got.x0, sy0 = got.y0, wl = got.w, hl = got.h;
+        readout = sensor = 1;
+    } else if (a->plat->camera_window &&
+               a->plat->camera_window(a->plat->ctx, sx0, sy0, sx0 + wl - 1, sy0 + hl - 1) == 0) {
         readout = 1;
+    }
     if (readout) {
         wr(a, BT_REGS_ROI_START_ADDR, 0);
         wr(a, BT_REGS_ROI_END_ADDR, (wl - 1) | (hl - 1) << 16);
@@ -94,16 +121,31 @@ static void write_window(bt_app *a) {
         memmove(&a->win[0], &a->win[1], sizeof a->win[0] * (BT_APP_WINDOWS - 1));
         a->n_win--;
     }
-    a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR);
+    a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR); /* after the sensor's write completed */
     a->win[a->n_win].w = w;
     a->win[a->n_win].sx0 = sx0, a->win[a->n_win].sy0 = sy0;
     a->win[a->n_win].readout = readout;
+    a->win[a->n_win].sensor = sensor;
     a->n_win++;
+}
+
+/* the sensor's window of frame `frame`: the newest written before the previous frame ended (its
+ * registers latch there, bt_sensor.h); NULL when that cannot be told: the previous frame's record was
+ * lost, or a write completed within BT_APP_SENSOR_MARGIN clocks of its last pixel */
+static const bt_app_window *sensor_window_of(const bt_app *a, uint32_t frame) {
+    if (!a->have_prev) return a->n_win ? &a->win[0] : NULL; /* the first frame: the window of the start */
+    if (frame != a->prev_frame + 1) return NULL;
+    for (int i = a->n_win - 1; i >= 0; i--) {
+        const int32_t before = (int32_t)(a->prev_cycle_last - a->win[i].write_cycle);
+        if (before <= 0) continue; /* written after the previous frame ended: a later frame's */
+        return before > BT_APP_SENSOR_MARGIN ? &a->win[i] : NULL;
+    }
+    return NULL;
 }
 
 /* the window a frame that started at cycle_start was captured with */
 static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
-    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0, 0, 0};
+    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0, 0, 0, 0};
     const bt_app_window *w = &none;
     for (int i = 0; i < a->n_win; i++)
         if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = &a->win[i]; /* written before it started */
@@ -112,6 +154,13 @@ static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
 
 void bt_app_apply_config(bt_app *a) {
     const bt_config *c = &a->cfg;
+    if (a->has_sensor) {
+        const uint32_t milli = (uint32_t)(c->gain * 1000.0 + 0.5);
+        int r = bt_sensor_set_exposure(&a->sensor, c->exposure_us);
+        if (r != BT_SENSOR_OK) a->cnt.camera_errors++, camera_say(a, "exposure not written", r);
+        if (milli != a->sensor.gain_milli && (r = bt_sensor_set_gain(&a->sensor, milli)) != BT_SENSOR_OK)
+            a->cnt.camera_errors++, camera_say(a, "gain not written", r);
+    }
     wr(a, BT_REGS_THRESHOLD_ADDR, c->threshold);
     wr(a, BT_REGS_WEIGHT_MODE_ADDR, c->weight_offset);
     wr(a, BT_REGS_MAX_COUNT_ADDR, UINT32_MAX); /* min and max clamp each other: widen first */
@@ -135,6 +184,21 @@ bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_wid
     a->ip_height = FIELD(size, SIZE_MAX_HEIGHT);
     if (image_width && image_width < a->ip_width) a->ip_width = image_width;
     if (image_height && image_height < a->ip_height) a->ip_height = image_height;
+    if (plat->camera_i2c) {
+        const int r = bt_sensor_probe(&a->sensor, plat->camera_i2c, plat->camera_pixclk_hz, a->cfg.exposure_us,
+                                      (uint32_t)(a->cfg.gain * 1000.0 + 0.5));
+        a->has_sensor = r == BT_SENSOR_OK;
+        if (a->has_sensor) { /* the image is the sensor's frame, as far as the IP reaches (sizes even) */
+            const bt_sensor_ops *o = a->sensor.ops;
+            if (o->full_w < a->ip_width) a->ip_width = o->full_w;
+            if (o->full_h < a->ip_height) a->ip_height = o->full_h;
+            a->ip_width &= ~1u, a->ip_height &= ~1u;
+            a->cfg.gain_max = o->gain_max_milli / 1000.0;
+            camera_say(a, o->name, r);
+        } else {
+            camera_say(a, r == BT_SENSOR_ID ? "an unknown chip on the camera bus" : "no sensor on the camera bus", r);
+        }
+    }
     a->cfg.dist_cx = a->ip_width / 2.0;
     a->cfg.dist_cy = a->ip_height / 2.0;
     a->cfg.roi_x1 = a->ip_width - 1;
@@ -189,8 +253,11 @@ static uint32_t record(bt_app *a) {
      * dropped may have wrong or missing regions: it is reported, not tracked */
     if (flags || w[BT_REGS_RECORD_FIFO_DROPPED_WORD]) {
         a->cnt.frames_untracked++;
+    } else if (a->has_sensor && !sensor_window_of(a, frame)) {
+        a->cnt.frames_untracked++; /* which window the sensor read cannot be told */
     } else {
-        const bt_app_window *used = window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
+        const bt_app_window *used =
+            a->has_sensor ? sensor_window_of(a, frame) : window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
         const double ox = used->readout ? used->sx0 : 0.0, oy = used->readout ? used->sy0 : 0.0;
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
         for (int i = 0; i < a->n_pts; i++) /* sensor coordinates, then distortion corrected */
@@ -224,6 +291,7 @@ static uint32_t record(bt_app *a) {
     }
     a->n_pts = 0;
     a->pts_frame = frame + 1;
+    a->have_prev = 1, a->prev_frame = frame, a->prev_cycle_last = w[BT_REGS_RECORD_CYCLE_LAST_WORD];
     return frame;
 }
 

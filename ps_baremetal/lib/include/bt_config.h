@@ -36,6 +36,10 @@ typedef struct {
     double led_spacing_max;
     uint32_t lost_limit;       /* updates without the robot before re-initialisation, 1..1000 */
     uint32_t roi_half;         /* half size of the fast-tracking ROI, pixels, 4..4096 */
+    /* the camera sensor (when the platform has one: bt_sensor.h) */
+    uint32_t exposure_us;      /* exposure, microseconds, 1..1000000 (the sensor applies whole rows) */
+    double gain;               /* analog gain, 1..gain_max (the sensor's steps apply) */
+    double gain_max;           /* the sensor's largest gain (set by the application; 0: 128) */
     /* console streams */
     uint32_t stream_poses, stream_regions, stream_frames, stream_timing;  /* 0 or 1 */
     uint32_t fixed_params;     /* bit p: parameter p is set by the platform (Linux: can_bitrate by `ip link`);
@@ -45,7 +49,7 @@ typedef struct {
 typedef enum {
     BT_P_THRESHOLD, BT_P_WEIGHT, BT_P_MIN_COUNT, BT_P_MAX_COUNT, BT_P_ROI, BT_P_LINE_WIDTH,
     BT_P_DIST_C, BT_P_DIST_K, BT_P_PIXEL_PITCH, BT_P_CAN_BITRATE, BT_P_CAN_BASE, BT_P_ROBOTS,
-    BT_P_LED_SPACING, BT_P_LOST_LIMIT, BT_P_ROI_HALF, BT_P_COUNT
+    BT_P_LED_SPACING, BT_P_LOST_LIMIT, BT_P_ROI_HALF, BT_P_EXPOSURE, BT_P_GAIN, BT_P_COUNT
 } bt_param;
 
 typedef enum {

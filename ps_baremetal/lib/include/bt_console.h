@@ -35,6 +35,7 @@ typedef struct {
     uint32_t tec, rec;         /* the CAN controller's error counters */
     uint32_t can_state;        /* 0 stopped, 1 error active, 2 error warning, 3 error passive, 4 bus off */
     uint32_t can_state_changes, can_init_failures, can_restarts;
+    uint32_t camera_errors;    /* sensor writes that failed (I2C) or values it refused */
 } bt_counters;
 
 typedef void (*bt_console_write_fn)(void *ctx, const char *text, size_t len);

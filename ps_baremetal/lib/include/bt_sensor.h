@@ -44,6 +44,7 @@ typedef struct {
     uint16_t chip_id;                /* chip-version register 0x00 */
     uint8_t addrs[4];                /* 7-bit I2C addresses it can have (0 ends the list) */
     uint32_t full_w, full_h;         /* the full frame */
+    uint32_t max_x0, max_y0;         /* the largest window origin the start registers take (even) */
     uint32_t pixclk_hz;              /* the data sheets' typical pixel clock */
     uint32_t gain_min_milli, gain_max_milli;
     uint32_t shutter_max_rows;

@@ -107,7 +107,7 @@ static double f32_value(uint32_t u) {
 
 /* the parameters whose values are integers (PARAM_GET answers them as uint32, exactly) */
 static int param_is_int(uint32_t p) {
-    return !(p == BT_P_DIST_C || p == BT_P_DIST_K || p == BT_P_PIXEL_PITCH || p == BT_P_LED_SPACING);
+    return !(p == BT_P_DIST_C || p == BT_P_DIST_K || p == BT_P_PIXEL_PITCH || p == BT_P_LED_SPACING || p == BT_P_GAIN);
 }
 
 /* PARAM_SET, PARAM_SET_INT, PARAM_GET: one value of any parameter, answered with PARAM_REPLY (the

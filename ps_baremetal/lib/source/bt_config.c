@@ -9,8 +9,8 @@
 
 static const char *const kNames[BT_P_COUNT] = {
     "threshold", "weight", "min_count", "max_count", "roi", "line_width", "distortion_c", "distortion_k",
-    "pixel_pitch", "can_bitrate", "can_base", "robots", "led_spacing", "lost_limit", "roi_half"};
-static const int kArity[BT_P_COUNT] = {1, 1, 1, 1, 4, 1, 2, 1, 1, 1, 1, 1, 2, 1, 1};
+    "pixel_pitch", "can_bitrate", "can_base", "robots", "led_spacing", "lost_limit", "roi_half", "exposure", "gain"};
+static const int kArity[BT_P_COUNT] = {1, 1, 1, 1, 4, 1, 2, 1, 1, 1, 1, 1, 2, 1, 1, 1, 1};
 
 void bt_config_defaults(bt_config *c) {
     memset(c, 0, sizeof *c);
@@ -29,6 +29,8 @@ void bt_config_defaults(bt_config *c) {
     c->led_spacing_max = 40;
     c->lost_limit = 3;
     c->roi_half = 48;
+    c->exposure_us = 1000;
+    c->gain = 1.0;
     c->stream_poses = 0;
 }
 
@@ -122,6 +124,14 @@ bt_cfg_status bt_config_set(bt_config *c, bt_param p, const bt_values *x) {
         if (!is_int(v[0], 4, 4096)) return BT_CFG_RANGE;
         c->roi_half = (uint32_t)v[0];
         break;
+    case BT_P_EXPOSURE:
+        if (!is_int(v[0], 1, 1000000)) return BT_CFG_RANGE;
+        c->exposure_us = (uint32_t)v[0];
+        break;
+    case BT_P_GAIN:
+        if (!(v[0] >= 1.0 && v[0] <= (c->gain_max > 0 ? c->gain_max : 128.0))) return BT_CFG_RANGE;
+        c->gain = v[0];
+        break;
     default: /* unreachable: p < BT_P_COUNT */
         return BT_CFG_UNKNOWN;
     }
@@ -146,6 +156,8 @@ void bt_config_get(const bt_config *c, bt_param p, bt_values *o) {
     case BT_P_LED_SPACING: o->v[0] = c->led_spacing_min, o->v[1] = c->led_spacing_max; break;
     case BT_P_LOST_LIMIT: o->v[0] = c->lost_limit; break;
     case BT_P_ROI_HALF: o->v[0] = c->roi_half; break;
+    case BT_P_EXPOSURE: o->v[0] = c->exposure_us; break;
+    case BT_P_GAIN: o->v[0] = c->gain; break;
     default: o->n = 0; break;
     }
 }

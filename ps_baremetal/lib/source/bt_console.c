@@ -112,7 +112,8 @@ static const char *const kHelp =
     "parameters: threshold 0..255 | weight value|offset | min_count N | max_count N | roi X0 Y0 X1 Y1 |\n"
     "  line_width 0..65535 | distortion_c CX CY | distortion_k K | pixel_pitch UM | can_bitrate 125000|250000|"
     "500000|1000000 |\n"
-    "  can_base ID | robots 1..16 | led_spacing MIN MAX | lost_limit N | roi_half 4..4096\n";
+    "  can_base ID | robots 1..16 | led_spacing MIN MAX | lost_limit N | roi_half 4..4096 |\n"
+    "  exposure 1..1000000 (us) | gain 1..128 (the camera sensor's)\n";
 
 /* 0 and an OK line, or an error code and its ERR line */
 static int command(bt_console *c, tok *t, int n, out_t *o) {
@@ -177,7 +178,7 @@ static int command(bt_console *c, tok *t, int n, out_t *o) {
                     {"can_state", k->can_state}, {"can_state_changes", k->can_state_changes},
                     {"can_init_failures", k->can_init_failures}, {"can_restarts", k->can_restarts},
                     {"uart_errors", k->uart_errors}, {"uart_overruns", k->uart_overruns},
-                    {"console_lines", c->lines}, {"console_errors", c->errors}};
+                    {"camera_errors", k->camera_errors}, {"console_lines", c->lines}, {"console_errors", c->errors}};
         for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
             put(o, rows[i].name);
             put(o, " ");

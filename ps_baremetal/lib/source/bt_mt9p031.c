@@ -95,6 +95,7 @@ static uint32_t min_hblank(const bt_sensor *s, uint32_t w) {
 
 const bt_sensor_ops bt_mt9p031_ops = {
     .name = "MT9P031", .chip_id = 0x1801, .addrs = {0x5D, 0x48, 0, 0}, .full_w = 2592, .full_h = 1944,
+    .max_x0 = 2590, .max_y0 = 1942, /* R0x02 <= 2750, R0x01 <= 2004 (Linux): the frame limits first */
     .pixclk_hz = 96000000u, .gain_min_milli = 1000, .gain_max_milli = 128000, .shutter_max_rows = 1048575,
     .window_latency = 1, .exposure_latency = 2, .start = start, .write_window = write_window,
     .write_shutter = write_shutter, .gain_code = gain_code, .write_gain = write_gain, .row_clocks = row_clocks,

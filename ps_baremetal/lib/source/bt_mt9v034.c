@@ -71,6 +71,7 @@ static uint32_t min_hblank(const bt_sensor *s, uint32_t w) {
 
 const bt_sensor_ops bt_mt9v034_ops = {
     .name = "MT9V034", .chip_id = 0x1324, .addrs = {0x48, 0x4C, 0x58, 0x5C}, .full_w = 752, .full_h = 480,
+    .max_x0 = 750, .max_y0 = 476, /* R0x01 <= 752, R0x02 <= 482 (Linux), even */
     .pixclk_hz = 26660000u, .gain_min_milli = 1000, .gain_max_milli = 4000, .shutter_max_rows = 32765,
     .window_latency = 1, .exposure_latency = 2, .start = start, .write_window = write_window,
     .write_shutter = write_shutter, .gain_code = gain_code, .write_gain = write_gain, .row_clocks = row_clocks,

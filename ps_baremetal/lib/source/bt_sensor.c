@@ -78,6 +78,8 @@ int bt_sensor_set_window(bt_sensor *s, const bt_sensor_window *want, bt_sensor_w
     if (x1 >= o->full_w || x1 < want->x0) x1 = o->full_w - 1;
     if (y1 >= o->full_h || y1 < want->y0) y1 = o->full_h - 1;
     w.x0 = align_down(want->x0), w.y0 = align_down(want->y0);
+    if (w.x0 > o->max_x0) w.x0 = o->max_x0; /* a start register's limit: the window grows to cover */
+    if (w.y0 > o->max_y0) w.y0 = o->max_y0;
     w.w = ((x1 - w.x0) | 1u) + 1, w.h = ((y1 - w.y0) | 1u) + 1;
     if (w.x0 + w.w > o->full_w) w.x0 = o->full_w - w.w;
     if (w.y0 + w.h > o->full_h) w.y0 = o->full_h - w.h;

@@ -22,6 +22,8 @@ void bt_can_service(void);
 int bt_can_send(const bt_can_frame *f);
 int bt_can_recv(bt_can_frame *f);
 void bt_can_health_get(bt_can_health *h);
+const bt_i2c_bus *bt_camera_i2c(void); /* camera_i2c.c (ZedBoard: I2C0 through EMIO), camera_none.c (QEMU) */
+uint32_t bt_camera_pixclk_hz(void);
 
 static bt_app app;
 static uint32_t can_bitrate;
@@ -48,9 +50,10 @@ static size_t p_uart_write(void *ctx, const char *text, size_t len) { return (vo
 static uint64_t p_time_ns(void *ctx) { return (void)ctx, gtimer_now() * 1000000000ull / gtimer_hz; }
 static uint32_t p_uart_errors(void *ctx) { return (void)ctx, uart_errors(); }
 
-/* camera_window NULL: no image-sensor driver yet, the IP's ROI filter selects the fast-tracking window */
-static const bt_platform zynq = {0, p_ip_read, p_ip_write, p_can_send, p_can_recv, p_can_status, p_can_set_bitrate,
-                                  p_uart_read, p_uart_write, p_time_ns, p_uart_errors, NULL};
+/* camera_window NULL: the sensor on the camera bus (camera_i2c, set in main) takes the readout window;
+ * without one the IP's ROI filter selects the fast-tracking window */
+static bt_platform zynq = {0, p_ip_read, p_ip_write, p_can_send, p_can_recv, p_can_status, p_can_set_bitrate,
+                           p_uart_read, p_uart_write, p_time_ns, p_uart_errors, NULL, NULL, 0};
 
 static void blob_isr(void *ctx) {
     isr_count++;
@@ -104,6 +107,10 @@ int main(void) {
     if (!pl)
         say("blobtrack: the PL is not configured (devcfg PCFG_DONE is 0): no bitstream loaded, the BLOB IP is "
             "not accessed; the console and CAN status keep working (docs/flashing.md)\n");
+    if (pl) { /* the camera bus runs through the PL (EMIO): only with a bitstream */
+        zynq.camera_i2c = bt_camera_i2c();
+        zynq.camera_pixclk_hz = bt_camera_pixclk_hz();
+    }
     const bt_app_status st = bt_app_init(&app, &zynq, 0, 0);
     if (pl && st == BT_APP_NO_IP) say("blobtrack: no BLOB IP at 0x43C00000 (is the bitstream the blobtrack design?)\n");
     if (st == BT_APP_VERSION) say("blobtrack: the BLOB IP has a version this firmware does not know\n");

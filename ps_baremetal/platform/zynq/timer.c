@@ -12,8 +12,7 @@
 #endif
 uint32_t gtimer_hz = BT_GTIMER_HZ ? BT_GTIMER_HZ : 333333333u;
 
-enum { GT_CTRL = 0x08, GT_ISR = 0x0C, GT_CMP_LO = 0x10, GT_CMP_HI = 0x14, GT_INC = 0x18,
-       ARM_CLK_CTRL = 0x120 };
+enum { GT_CTRL = 0x08, GT_ISR = 0x0C, GT_CMP_LO = 0x10, GT_CMP_HI = 0x14, GT_INC = 0x18 };
 
 static bt_irq_fn tick_fn, gt_fn;
 static void *tick_ctx, *gt_ctx;
@@ -24,10 +23,7 @@ static void *tick_ctx, *gt_ctx;
 static uint32_t cpu_3x2x_hz(void) {
     const zynq_plls p = {REG32(ZYNQ_SLCR + ZYNQ_SLCR_ARM_PLL_CTRL), REG32(ZYNQ_SLCR + ZYNQ_SLCR_DDR_PLL_CTRL),
                          REG32(ZYNQ_SLCR + ZYNQ_SLCR_IO_PLL_CTRL), ZYNQ_PS_CLK_HZ};
-    const uint32_t ctrl = REG32(ZYNQ_SLCR + ARM_CLK_CTRL);
-    const uint32_t sel = ctrl >> 4 & 3u, pll = sel == 2 ? p.ddr_pll : sel == 3 ? p.io_pll : p.arm_pll;
-    const uint32_t div = ctrl >> 8 & 0x3Fu;
-    return zynq_pll_hz(pll, p.ps_clk_hz) / (div ? div : 1u) / 2u;
+    return zynq_cpu_6x4x_hz(&p, REG32(ZYNQ_SLCR + ZYNQ_SLCR_ARM_CLK_CTRL)) / 2u;
 }
 
 void gtimer_init(void) {

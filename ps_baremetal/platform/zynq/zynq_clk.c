@@ -31,6 +31,15 @@ uint32_t zynq_clk_ref_hz(const zynq_plls *p, uint32_t clk_ctrl, int two_dividers
     return hz;
 }
 
+uint32_t zynq_cpu_6x4x_hz(const zynq_plls *p, uint32_t arm_clk_ctrl) {
+    const uint32_t sel = arm_clk_ctrl >> 4 & 3u, pll = sel == 2 ? p->ddr_pll : sel == 3 ? p->io_pll : p->arm_pll;
+    return zynq_pll_hz(pll, p->ps_clk_hz) / div_of(arm_clk_ctrl, 8);
+}
+
+uint32_t zynq_cpu_1x_hz(const zynq_plls *p, uint32_t arm_clk_ctrl, uint32_t clk_621_true) {
+    return zynq_cpu_6x4x_hz(p, arm_clk_ctrl) / (4u + 2u * (clk_621_true & 1u));
+}
+
 uint32_t zynq_uart_divisors(uint32_t ref_hz, uint32_t baud, zynq_uart_div *out) {
     uint32_t best_err = UINT32_MAX;
     out->baud = 0;

@@ -21,7 +21,8 @@ enum {
     ZYNQ_SLCR_ARM_PLL_CTRL = 0x100, ZYNQ_SLCR_DDR_PLL_CTRL = 0x104, ZYNQ_SLCR_IO_PLL_CTRL = 0x108,
     ZYNQ_SLCR_APER_CLK_CTRL = 0x12C, ZYNQ_SLCR_UART_CLK_CTRL = 0x154, ZYNQ_SLCR_CAN_CLK_CTRL = 0x15C,
     ZYNQ_SLCR_FPGA0_CLK_CTRL = 0x170, ZYNQ_SLCR_CAN_RST_CTRL = 0x220, ZYNQ_SLCR_LOCK = 0x004,
-    ZYNQ_SLCR_UNLOCK = 0x008, ZYNQ_SLCR_LOCK_KEY = 0x767B, ZYNQ_SLCR_UNLOCK_KEY = 0xDF0D
+    ZYNQ_SLCR_UNLOCK = 0x008, ZYNQ_SLCR_LOCK_KEY = 0x767B, ZYNQ_SLCR_UNLOCK_KEY = 0xDF0D,
+    ZYNQ_SLCR_ARM_CLK_CTRL = 0x120, ZYNQ_SLCR_CLK_621_TRUE = 0x1C4, ZYNQ_SLCR_I2C_RST_CTRL = 0x224
 };
 
 #define ZYNQ_PS_CLK_HZ 33333333u
@@ -37,6 +38,12 @@ uint32_t zynq_pll_hz(uint32_t pll_ctrl, uint32_t ps_clk_hz);
 uint32_t zynq_clk_source_hz(const zynq_plls *p, uint32_t clk_ctrl);
 /* a peripheral reference clock: its source through DIVISOR0 (and DIVISOR1 when two_dividers), Hz */
 uint32_t zynq_clk_ref_hz(const zynq_plls *p, uint32_t clk_ctrl, int two_dividers);
+
+/* CPU_6x4x: the ARM_CLK_CTRL source (SRCSEL 5:4: 0 and 1 ARM PLL, 2 DDR PLL, 3 IO PLL) / DIVISOR 13:8
+ * (docs/hardware.md CLK-7); CPU_1x = CPU_6x4x / (4 + 2 CLK_621_TRUE[0]): 6:2:1 or 4:2:1 (CLK-8, Linux
+ * clkc.c cpu_1x_div). The clock of the I2C, CAN, UART and GPIO register interfaces. */
+uint32_t zynq_cpu_6x4x_hz(const zynq_plls *p, uint32_t arm_clk_ctrl);
+uint32_t zynq_cpu_1x_hz(const zynq_plls *p, uint32_t arm_clk_ctrl, uint32_t clk_621_true);
 
 /* Cadence UART divisors (UG585 19.2.3; the search Linux drivers/tty/serial/xilinx_uartps.c,
  * cdns_uart_calc_baud_divs, makes): baud = ref / (CD (BDIV + 1)), BDIV 4..255, CD 1..65535; the
