@@ -68,7 +68,7 @@ def test_config_and_listen_over_the_uart_of_the_qemu_firmware(elfs, tmp_path):
         saved = tmp_path / "tracker.cfg"
         assert cli("config", "--uart", url, "save", str(saved)).returncode == 0
         lines = saved.read_text().splitlines()
-        assert "set roi 10 20 300 180" in lines and len([ln for ln in lines if ln.startswith("set ")]) == 15
+        assert "set roi 10 20 300 180" in lines and len([ln for ln in lines if ln.startswith("set ")]) == 17  # every parameter (docs/protocol.md)
         assert cli("config", "--uart", url, "set", "roi", "0", "0", "319", "191").returncode == 0
         r = cli("config", "--uart", url, "load", str(saved))
         assert r.returncode == 0, r.stderr
@@ -161,7 +161,7 @@ def test_listen_and_config_on_the_twins_bus_from_other_processes(twin_bus, tmp_p
     r = cli("config", *can_args, "status")
     assert r.returncode == 0 and "link_unknown 0" in r.stdout and "tracker_can_state 1" in r.stdout and "frame_flags 0" in r.stdout
     r = cli("config", *can_args, "get")
-    assert len(r.stdout.splitlines()) == 15 and "max_count 4000000000" in r.stdout
+    assert len(r.stdout.splitlines()) == 17 and "max_count 4000000000" in r.stdout
     # the recording opens in python-can and in blobtrack plot
     assert sum(1 for _ in can.LogReader(str(rec))) >= 90
     r = cli("plot", str(rec), "--out", str(tmp_path / "plot"))
