@@ -31,7 +31,8 @@ typedef struct {
 struct bt_sensor {
     const bt_sensor_ops *ops; const bt_i2c_bus *bus; uint8_t addr; uint32_t pixclk_hz; int started;
     bt_sensor_window window; uint32_t hblank, vblank; uint32_t hblank_want, vblank_want; uint32_t exposure_us;
-    uint32_t shutter_rows; uint32_t gain_milli; int last_i2c; uint32_t i2c_errors;
+    uint32_t shutter_rows; uint32_t gain_milli; uint16_t win_regs[6]; int win_regs_valid; int last_i2c;
+    uint32_t i2c_errors;
 };
 extern bt_sensor_ops bt_mt9v034_ops;
 extern bt_sensor_ops bt_mt9p031_ops;

@@ -111,14 +111,25 @@ def test_mt9p031_windows_are_aligned_and_written_minus_one(x0, y0, w, h):
 
 
 def test_mt9v034_window_is_one_transaction_of_six_registers():
-    """MTV-3: registers auto-increment after 16 bits: R0x01..R0x06 in one write."""
+    """MTV-3: registers auto-increment after 16 bits: R0x01..R0x05 in one write (R0x06, the vertical
+    blanking, is unchanged since the start)."""
     ffi, l, m, bus, s = opened(MT9V034)
     bus.log.clear()
     assert l.bt_sensor_set_window(s, window(ffi, 100, 50, 97, 97), ffi.NULL) == OK
     addr, data, rlen = bus.log[0]
-    assert addr == 0x48 and rlen == 0 and data[0] == 0x01 and len(data) == 13
-    values = [data[1 + 2 * i] << 8 | data[2 + 2 * i] for i in range(6)]
-    assert values == [101, 55, 98, 98, 690 - 98, 4]  # column 1 + x0, row 5 + y0, height, width, hblank, vblank
+    assert addr == 0x48 and rlen == 0 and data[0] == 0x01 and len(data) == 11
+    values = [data[1 + 2 * i] << 8 | data[2 + 2 * i] for i in range(5)]
+    assert values == [101, 55, 98, 98, 690 - 98]  # column 1 + x0, row 5 + y0, height, width, hblank
+    # the window moves: only its origin is written (two registers, 5 bytes); an unchanged window: nothing
+    bus.log.clear()
+    assert l.bt_sensor_set_window(s, window(ffi, 120, 50, 97, 97), ffi.NULL) == OK
+    assert bus.log == [(0x48, bytes([0x01, 0, 121]), 0)]
+    bus.log.clear()
+    assert l.bt_sensor_set_window(s, window(ffi, 120, 50, 97, 97), ffi.NULL) == OK and bus.log == []
+    assert l.bt_sensor_set_window(s, window(ffi, 120, 60, 97, 97), ffi.NULL) == OK
+    assert bus.log == [(0x48, bytes([0x02, 0, 65]), 0)]
+    l.bt_sm_frame_end(m)
+    assert (readout(m)["x0"], readout(m)["y0"], readout(m)["w"]) == (120, 60, 98)
 
 
 def test_exposure_is_rows_of_the_row_time_and_takes_effect_two_frames_later():
@@ -213,6 +224,12 @@ def test_a_bus_error_is_returned_and_the_old_window_kept(status):
     assert (s.window.x0, s.window.y0, s.window.w, s.window.h) == old
     l.bt_sm_frame_end(m)
     assert (readout(m)["w"], readout(m)["h"]) == old[2:]  # the sensor saw nothing
+    # the next write does not trust what it wrote before the error: all six registers again
+    bus.log.clear()
+    assert l.bt_sensor_set_window(s, window(ffi, 10, 10, 50, 50), ffi.NULL) == OK
+    assert len(bus.log[0][1]) == 13
+    l.bt_sm_frame_end(m)
+    assert (readout(m)["w"], readout(m)["h"]) == (50, 50)
 
 
 def test_a_driver_that_is_not_started_refuses():

@@ -79,6 +79,9 @@ struct bt_sensor {
     uint32_t exposure_us;      /* asked for */
     uint32_t shutter_rows;     /* written */
     uint32_t gain_milli;       /* applied */
+    uint16_t win_regs[6];      /* the window registers as last written (only changed ones are written:
+                                  a moving window is its origin, two registers, one short transfer) */
+    int win_regs_valid;
     int last_i2c;              /* the last bus error (bt_i2c_status) */
     uint32_t i2c_errors;
 };

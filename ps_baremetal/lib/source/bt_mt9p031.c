@@ -38,9 +38,15 @@ static int write_window(bt_sensor *s) {
                            (uint16_t)(s->window.h - 1), (uint16_t)(s->window.w - 1), (uint16_t)(s->hblank - 1),
                            (uint16_t)(s->vblank - 1)};
     for (unsigned i = 0; i < 6; i++) {
+        if (s->win_regs_valid && v[i] == s->win_regs[i]) continue; /* only what changed */
         const int r = bt_sensor_write_regs(s, (uint8_t)(R_ROW_START + i), &v[i], 1);
-        if (r != BT_SENSOR_OK) return r;
+        if (r != BT_SENSOR_OK) {
+            s->win_regs_valid = 0;
+            return r;
+        }
+        s->win_regs[i] = v[i];
     }
+    s->win_regs_valid = 1;
     return BT_SENSOR_OK;
 }
 

@@ -29,11 +29,21 @@ static int start(bt_sensor *s) {
     return BT_SENSOR_OK;
 }
 
-/* R0x01..R0x06 in one transaction: column start, row start, window height, width, blankings */
+/* R0x01..R0x06: column start, row start, window height, width, blankings; the run of registers from
+ * the first changed one to the last in one transaction (auto-increment, MTV-3) */
 static int write_window(bt_sensor *s) {
     const uint16_t v[6] = {(uint16_t)(s->window.x0 + COLUMN_OFFSET), (uint16_t)(s->window.y0 + ROW_OFFSET),
                            (uint16_t)s->window.h, (uint16_t)s->window.w, (uint16_t)s->hblank, (uint16_t)s->vblank};
-    return bt_sensor_write_regs(s, R_COLUMN_START, v, 6);
+    int first = 0, last = 5;
+    if (s->win_regs_valid) {
+        while (first < 6 && v[first] == s->win_regs[first]) first++;
+        if (first == 6) return BT_SENSOR_OK;
+        while (v[last] == s->win_regs[last]) last--;
+    }
+    const int r = bt_sensor_write_regs(s, (uint8_t)(R_COLUMN_START + first), &v[first], (unsigned)(last - first + 1));
+    s->win_regs_valid = r == BT_SENSOR_OK;
+    for (int i = 0; i < 6; i++) s->win_regs[i] = v[i];
+    return r;
 }
 
 static int write_shutter(bt_sensor *s) {
