@@ -9,6 +9,12 @@
 // a sensor takes its window registers), a pixel rate (pixels a clock, at most the core's 3, sent
 // as evenly spaced beats), HBLANK clocks after each line and VBLANK clocks after each frame. A
 // frame lasts VBLANK + rows * (beats + HBLANK) clocks: a smaller window is a faster frame.
+// With --sensor mt9v034|mt9p031 the camera is the register-level sensor model of pl/sim/sensor on the
+// platform's camera I2C bus instead (docs/camera.md): the application finds it and writes its window,
+// exposure and gain through the sensor driver, each transfer taking its time at 400 kHz on the twin's
+// clock; the model's registers latch when a frame's last line has been sent (FRAME_VALID falling), and
+// the window, the pixel rate (pixel clock / 100 MHz) and the blanking of the next frame come from its
+// live registers. camera_window is then not offered.
 // Driven over stdin/stdout by blobtrack.twin.system, one command a line:
 //   camera SENSOR_W SENSOR_H HBLANK VBLANK RATE READOUT   the camera (READOUT 0: no readout
 //                              window, the application uses the IP's ROI filter)
@@ -51,6 +57,7 @@ extern "C" {
 
 extern "C" {
 #include "bt_app.h"
+#include "bt_sensor_model.h"
 }
 
 double sc_time_stamp() { return 0; }
@@ -60,6 +67,7 @@ namespace {
 struct Beat {
     uint8_t fv, lv, dv;
     uint32_t data, keep;
+    uint8_t latch = 0;  // the sensor model's frame end: its registers latch before this beat
 };
 
 struct Twin {
@@ -77,6 +85,12 @@ struct Twin {
     uint32_t sensor_w = 0, sensor_h = 0, hblank = 8, vblank = 200;
     double rate = 3.0;  // pixels a clock
     uint32_t want[4] = {0, 0, 0, 0}, latched[4] = {0, 0, 0, 0};
+    // the register-level sensor (--sensor)
+    bool has_sensor = false;
+    bt_sensor_model sensor{};
+    uint32_t pixclk_hz = 0;
+    uint64_t i2c_bits = 0;
+    int latches = 0;  // frame ends queued in `cam`
 };
 
 Twin *T;
@@ -93,6 +107,7 @@ void tick() {
     if (!T->cam.empty()) {
         const Beat b = T->cam.front();
         T->cam.pop_front();
+        if (b.latch) bt_sm_frame_end(&T->sensor), T->latches--;
         m->cam_fv = b.fv, m->cam_lv = b.lv, m->cam_dv = b.dv, m->cam_data = b.data, m->cam_keep = b.keep;
     } else {
         m->cam_fv = m->cam_lv = m->cam_dv = 0, m->cam_keep = 7;
@@ -190,6 +205,17 @@ int p_camera_window(void *, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) 
     T->want[0] = x0, T->want[1] = y0, T->want[2] = x1, T->want[3] = y1;
     return 0;
 }
+
+// the camera bus: a transaction takes its bits at 400 kHz (start, address, bytes with their acknowledge,
+// a repeated start and address for a read, stop) on the twin's 100 MHz clock; the camera streams on
+void run_clocks(uint64_t n);
+int p_i2c_xfer(void *ctx, uint8_t addr, const uint8_t *w, size_t wlen, uint8_t *r, size_t rlen) {
+    const uint64_t bits = 1 + 9 * (1 + wlen) + (rlen ? 1 + 9 * (1 + rlen) : 0) + 1;
+    T->i2c_bits += bits;
+    run_clocks(bits * 100000000u / 400000u);
+    return bt_sm_xfer(static_cast<bt_sensor_model *>(ctx), addr, w, wlen, r, rlen) == 0 ? BT_I2C_OK : BT_I2C_NACK_ADDR;
+}
+bt_i2c_bus kCameraBus = {nullptr, p_i2c_xfer};
 
 // the twin's CAN is the host's python-can bus: always on it, never in error, any bit rate
 void p_can_status(void *, bt_can_health *h) { *h = bt_can_health{0, 0, 0, 0, 1, 1, 0, 0, 0}; }
@@ -297,6 +323,22 @@ void run(uint64_t n) {
     }
 }
 
+// clocks inside the application (an I2C transfer): the camera goes on, no interrupt is taken
+void run_clocks(uint64_t n) {
+    for (uint64_t i = 0; i < n; i++) tick();
+}
+
+// the sensor's next frame: its live window and timing (pixel clocks to 100 MHz clocks)
+void sensor_exposure() {
+    bt_sm_frame f;
+    bt_sm_readout(&T->sensor, &f);
+    T->latched[0] = f.x0, T->latched[1] = f.y0, T->latched[2] = f.x0 + f.w - 1, T->latched[3] = f.y0 + f.h - 1;
+    const double k = 100e6 / T->pixclk_hz;
+    T->rate = T->pixclk_hz / 100e6 > 3.0 ? 3.0 : T->pixclk_hz / 100e6;
+    T->hblank = (uint32_t)(f.hblank_clocks * k + 0.5);
+    T->vblank = (uint32_t)((double)(f.frame_clocks - (uint64_t)f.h * f.row_clocks) * k + 0.5);
+}
+
 bool queue_frame(const char *path, std::string &err) {
     FILE *f = std::fopen(path, "rb");
     if (!f) return err = "cannot read " + std::string(path), false;
@@ -329,7 +371,15 @@ bool queue_frame(const char *path, std::string &err) {
         }
         for (uint32_t i = 0; i < T->hblank; i++) T->cam.push_back(idle_line);
     }
-    for (uint32_t i = 0; i < T->vblank; i++) T->cam.push_back(idle_frame);
+    uint32_t blank = T->vblank;
+    if (T->has_sensor) { // FRAME_VALID falls: the sensor latches its registers
+        Beat end = idle_frame;
+        end.latch = 1;
+        T->cam.push_back(end);
+        T->latches++;
+        blank = blank ? blank - 1 : 0;
+    }
+    for (uint32_t i = 0; i < blank; i++) T->cam.push_back(idle_frame);
     return true;
 }
 
@@ -337,6 +387,21 @@ bool queue_frame(const char *path, std::string &err) {
 
 int main(int argc, char **argv) {
     T = new Twin();
+    if (argc >= 3 && !std::strcmp(argv[argc - 2], "--sensor")) {
+        const bool v034 = !std::strcmp(argv[argc - 1], "mt9v034"), p031 = !std::strcmp(argv[argc - 1], "mt9p031");
+        if (!v034 && !p031) {
+            std::printf("U twin: unknown sensor %s (mt9v034, mt9p031)\n", argv[argc - 1]);
+            return 1;
+        }
+        bt_sm_init(&T->sensor, v034 ? BT_SM_MT9V034 : BT_SM_MT9P031, v034 ? 0x48 : 0x5D);
+        T->has_sensor = true;
+        T->pixclk_hz = v034 ? 26660000u : 96000000u;
+        kCameraBus.ctx = &T->sensor;
+        kPlatform.camera_i2c = &kCameraBus;
+        kPlatform.camera_pixclk_hz = T->pixclk_hz;
+        kPlatform.camera_window = nullptr;
+        argc -= 2;
+    }
     if (argc == 3 && !std::strcmp(argv[1], "--serve")) {
         sockaddr_un a{};
         a.sun_family = AF_UNIX;
@@ -365,6 +430,10 @@ int main(int argc, char **argv) {
     }
     T->sensor_w = T->app.ip_width, T->sensor_h = T->app.ip_height;
     T->want[2] = T->latched[2] = T->sensor_w - 1, T->want[3] = T->latched[3] = T->sensor_h - 1;
+    if (T->has_sensor) { // the frame the firmware configured the sensor in is not streamed: its end latches
+        bt_sm_frame_end(&T->sensor);
+        sensor_exposure();
+    }
     if (!T->ready && S.listen_fd < 0) std::printf("U twin: the application did not find the IP (%d)\n", (int)st);
     std::printf("D %" PRIu64 "\n", T->clocks);
     std::fflush(stdout);
@@ -381,7 +450,9 @@ int main(int argc, char **argv) {
         unsigned id = 0, sw = 0, sh = 0, hb = 0, vb = 0, readout = 1;
         double rate = 0;
         char hex[40] = {0};
-        if (std::sscanf(line, "camera %u %u %u %u %lf %u", &sw, &sh, &hb, &vb, &rate, &readout) == 6) {
+        if (T->has_sensor && !std::strncmp(line, "camera ", 7)) {
+            std::printf("U twin: the camera is the sensor model (--sensor): its registers set the timing\n");
+        } else if (std::sscanf(line, "camera %u %u %u %u %lf %u", &sw, &sh, &hb, &vb, &rate, &readout) == 6) {
             if (sw < 1 || sh < 1 || sw > T->app.ip_width || sh > T->app.ip_height || rate <= 0 || rate > 3) {
                 std::printf("U twin: camera %ux%u at %g pixels a clock does not fit the IP\n", sw, sh, rate);
             } else {
@@ -390,13 +461,17 @@ int main(int argc, char **argv) {
                 kPlatform.camera_window = readout ? p_camera_window : nullptr;
             }
         } else if (!std::strcmp(line, "expose")) {
-            std::memcpy(T->latched, T->want, sizeof T->latched);
+            if (T->has_sensor) sensor_exposure(); // what the sensor latched at the last frame's end
+            else std::memcpy(T->latched, T->want, sizeof T->latched);
+            // the readout starts behind what is still queued (a sensor's vertical blanking)
             std::printf("W %u %u %u %u %" PRIu64 "\n", T->latched[0], T->latched[1], T->latched[2], T->latched[3],
-                        T->clocks);
+                        T->clocks + T->cam.size());
         } else if (std::sscanf(line, "frame %2999s", path) == 1) {
             std::string err;
             if (!queue_frame(path, err)) std::printf("U twin: %s\n", err.c_str());
-            while (!T->cam.empty()) {
+            // a sensor streams on: the frame's readout ends (its registers latch), its vertical blanking
+            // stays queued and the next frame follows it, whatever the firmware does meanwhile
+            while (T->has_sensor ? T->latches > 0 : !T->cam.empty()) {
                 tick();
                 serve();
             }

@@ -242,10 +242,11 @@ def test_a_sensor_window_is_used_for_the_frame_after_the_one_it_was_written_in(a
     frame_of(app, 0, [(300, 200), (310, 200)], 2000, 3000, 3100)
     win_b = (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3])
     assert win_b[2] == win_b[3] == 98 and win_b[0] % 2 == 0  # 2 roi_half + 1 = 97, aligned to 98 (MTV-5)
-    assert app.ip.regs[regs.address("roi_end")] == 97 | 97 << 16  # the IP takes the whole (sensor) frame
-    # frame 1 was read with the full window still (B was written after frame 0 had ended)
-    poses = frame_of(app, 1, [(300, 200), (310, 200)], 4000, 5000, 5100)
-    assert len(poses) == 1 and pose_x_px(poses[0][1]) == pytest.approx(305, abs=0.01)
+    # the IP filters nothing: the sensor's window changes two frames later than the IP's registers would
+    assert app.ip.regs[regs.address("roi_start")] == 0 and app.ip.regs[regs.address("roi_end")] == 639 | 479 << 16
+    # frame 1 was read with the full window still (B was written after frame 0 had ended): a window the
+    # tracker asked for before its initialisation, stale (bt_track: BT_TRACK_STALE), so no pose from it
+    assert frame_of(app, 1, [(300, 200), (310, 200)], 4000, 5000, 5100) == []
     # frame 2 was read with B: its regions are in B's coordinates
     poses = frame_of(app, 2, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 6000, 7000, 7100)
     assert len(poses) == 1 and pose_x_px(poses[0][1]) == pytest.approx(305, abs=0.01)

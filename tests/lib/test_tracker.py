@@ -207,3 +207,24 @@ def test_the_instruction_benchmark_runs_and_counts():
     r = lib_instructions(robots=2, frames=50)
     assert r["calls"]["frames"] == 50 and r["calls"]["poses"] >= 50
     assert r["region"] > 100 and r["undistort"] > 0 and r["track_frame"] > 100
+
+
+def test_a_window_asked_for_before_the_last_initialisation_is_stale():
+    """A camera that takes windows with a latency (an image sensor, docs/camera.md) delivers frames read with
+    windows the tracker asked for before it (re-)initialised: such a frame emits nothing (BT_TRACK_STALE,
+    -3), whatever its regions; the windows asked for after the initialisation are used."""
+    cfg = ffi.new("bt_track_config *", {"robots": 1, "spacing_min": 5, "spacing_max": 20, "lost_limit": 3,
+                                        "roi_half": 20, "width": 200, "height": 200, "size_ratio": 0})
+    t, out = ffi.new("bt_tracker *"), ffi.new("bt_track_out *")
+    assert lib.bt_track_init(t, cfg) == 0
+    first, again = ffi.new("bt_window *"), ffi.new("bt_window *")
+    lib.bt_track_window(t, first)  # the full frame
+    lib.bt_track_window(t, again)  # asked for again before any frame arrived (in flight)
+    pts = ffi.new("bt_track_point[]", [{"x": 100, "y": 100, "size": 5}, {"x": 110, "y": 100, "size": 5}])
+    assert lib.bt_track_frame(t, first, pts, 2, out) == 0 and out.n_poses == 1  # initialises
+    fast = ffi.new("bt_window *")
+    lib.bt_track_window(t, fast)
+    assert fast.target == 0
+    assert lib.bt_track_frame(t, again, pts, 2, out) == -3 and out.n_poses == 0 and t.stale == 1
+    assert t.reinits == 0  # not taken as a second initialisation
+    assert lib.bt_track_frame(t, fast, pts, 2, out) == 0 and out.n_poses == 1 and not out.pose[0].status & 1

@@ -68,13 +68,13 @@ void bt_can_link_encode(const bt_can_link_status *s, bt_can_frame *f);
 int bt_can_command(bt_config *cfg, const bt_can_frame *rx, bt_can_frame *reply, bt_can_actions *act);
 
 typedef struct { double x, y, size; } bt_track_point;
-typedef struct { uint32_t x0, y0, x1, y1; int32_t target; } bt_window;
+typedef struct { uint32_t x0, y0, x1, y1; int32_t target; uint32_t epoch; } bt_window;
 typedef struct {
     uint32_t robots; double spacing_min, spacing_max; uint32_t lost_limit, roi_half, width, height; double size_ratio;
 } bt_track_config;
 typedef struct { int valid, lost; double x, y, phi, spacing, vx, vy; uint32_t last_frame, counter, misses; } bt_robot;
 typedef struct {
-    bt_track_config cfg; int state; bt_robot robot[16]; int next; uint32_t frame; uint32_t reinits; int initialised; int force_init;
+    bt_track_config cfg; int state; bt_robot robot[16]; int next; uint32_t frame; uint32_t reinits; int initialised; int force_init; uint32_t epoch, stale;
 } bt_tracker;
 typedef struct { int robot; double x, y, phi; uint32_t counter, status; } bt_pose;
 typedef struct {

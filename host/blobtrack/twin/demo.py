@@ -135,6 +135,7 @@ class DemoResult:
     closed_loop: list[tuple[float, int, float]] = field(default_factory=list)  # (t, robot, trajectory error px)
     images: list = field(default_factory=list)
     replies: list[tuple[int, dict]] = field(default_factory=list)  # (frame, REPLY) the command node received
+    console: list[str] = field(default_factory=list)  # the firmware's console output
 
 
 class HostNode:
@@ -213,25 +214,32 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
             build_s = time.perf_counter() - t0
             _configure(twin, cfg, scene, pitch)
             twin.can.clear()
-            for k in range(cfg.frames):
-                while commands and commands[0][0] == k:
+            # a sensor streams on: each frame's record is handled during the next frame (or, for the last
+            # one, in its vertical blanking, run below as one more step)
+            for k in range(cfg.frames + (1 if cfg.camera.sensor else 0)):
+                if k == cfg.frames:  # the sensor's last vertical blanking: the last record
+                    twin.run(frames[-1].clock - frames[-2].clock if len(frames) > 1 else 1_000_000)
+                    pending += _forward(twin, tracker_bus, sent, echo)
+                    sent = len(twin.can)
+                while k < cfg.frames and commands and commands[0][0] == k:
                     twin.uart(commands.pop(0)[1])
-                while can_commands and can_commands[0][0] == k:
+                while k < cfg.frames and can_commands and can_commands[0][0] == k:
                     _, ident, data = can_commands.pop(0)
                     cmd_bus.send(can.Message(arbitration_id=ident, data=data, is_extended_id=False))
                     time.sleep(0 if cfg.can == "virtual" else 0.05)
                     _deliver(twin, tracker_bus, own)
                     pending += _forward(twin, tracker_bus, sent, echo)
                     sent = len(twin.can)
-                e = twin.expose()
-                t = scene.exposure_time(e.clock / CLOCK_HZ)
-                frames.append(FrameMeta(e.window, e.clock, t))
-                img = scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6)
-                if cfg.keep_images:
-                    images.append(img)
-                twin.frame(img)
-                pending += _forward(twin, tracker_bus, sent, echo)
-                sent = len(twin.can)
+                if k < cfg.frames:
+                    e = twin.expose()
+                    t = scene.exposure_time(e.clock / CLOCK_HZ)
+                    frames.append(FrameMeta(e.window, e.clock, t))
+                    img = scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6)
+                    if cfg.keep_images:
+                        images.append(img)
+                    twin.frame(img)
+                    pending += _forward(twin, tracker_bus, sent, echo)
+                    sent = len(twin.can)
                 # the host node: every frame the tracker sent (udp_multicast delivers a little later)
                 deadline = time.monotonic() + 5.0
                 while pending and time.monotonic() < deadline:
@@ -251,9 +259,9 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                 while cmd_bus is not None and (m := cmd_bus.recv(timeout=0.0)) is not None:
                     if m.arbitration_id == ID_REPLY:
                         replies.append((k, host.db.decode_message(ID_REPLY, bytes(m.data))))
-                if progress:
+                if progress and k < cfg.frames:
                     progress(1)
-            clocks, bus_errors = twin.clocks, twin.bus_errors
+            clocks, bus_errors, console = twin.clocks, twin.bus_errors, list(twin.console)
     finally:
         tracker_bus.shutdown()
         host_bus.shutdown()
@@ -264,7 +272,7 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     wall = time.perf_counter() - t0 - build_s
     truth = _identities(host.poses, frames, scene, pitch)
     return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, bus_errors,
-                      loop_err, images, replies)
+                      loop_err, images, replies, console)
 
 
 def _deliver(twin: Twin, bus, own: collections.Counter) -> int:

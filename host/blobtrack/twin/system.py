@@ -21,8 +21,10 @@ from blobtrack.images import write_pgm
 from blobtrack.rtl.files import AXI_FILES, RTL_FILES
 from blobtrack.workspace import ROOT, SimulationError, build_dir, cached_build, run_tool
 
-C_SOURCES = sorted((ROOT / "ps_baremetal/lib/source").glob("*.c")) + [ROOT / "ps_baremetal/app/source/bt_app.c"]
-INCLUDES = [ROOT / p for p in ("ps_baremetal/include", "ps_baremetal/lib/include", "ps_baremetal/app/include")]
+C_SOURCES = sorted((ROOT / "ps_baremetal/lib/source").glob("*.c")) + [ROOT / "ps_baremetal/app/source/bt_app.c",
+                                                                     ROOT / "pl/sim/sensor/bt_sensor_model.c"]
+INCLUDES = [ROOT / p for p in ("ps_baremetal/include", "ps_baremetal/lib/include", "ps_baremetal/app/include",
+                               "pl/sim/sensor")]
 HARNESS = ROOT / "pl/verilator/bt_twin.cpp"
 
 
@@ -81,6 +83,9 @@ class CameraTiming:
     vblank: int = 200
     rate: float = 3.0
     readout: bool = True
+    # "mt9v034" or "mt9p031": the camera is the register-level sensor model on the firmware's camera I2C bus
+    # (docs/camera.md); its registers then set the window and the timing, and the fields above are unused
+    sensor: str | None = None
 
     def frame_clocks(self, width: int, height: int) -> int:
         """The clocks a window of width x height takes, blanking included (as the model streams it)."""
@@ -123,12 +128,14 @@ class Twin:
     def __post_init__(self) -> None:
         build_dir().mkdir(parents=True, exist_ok=True)
         self._dir = tempfile.TemporaryDirectory(dir=build_dir())
-        args = [str(build(self.size))] + (["--serve", str(self.serve)] if self.serve else [])
+        args = [str(build(self.size))] + (["--serve", str(self.serve)] if self.serve else []) + \
+            (["--sensor", self.camera.sensor] if self.camera.sensor else [])
         self._proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
         self._window: list[str] = []
         self._collect()
         c = self.camera
-        self._cmd(f"camera {self.size.width} {self.size.height} {c.hblank} {c.vblank} {c.rate!r} {int(c.readout)}")
+        if not c.sensor:
+            self._cmd(f"camera {self.size.width} {self.size.height} {c.hblank} {c.vblank} {c.rate!r} {int(c.readout)}")
 
     def _collect(self) -> list[str]:
         out = []

@@ -103,7 +103,8 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
             lib.bt_optics_undistort(optics, x + ox, y + oy, xu, yu)
             pts.append({"x": xu[0], "y": yu[0], "size": r["count"]})
         arr = ffi.new("bt_track_point[]", pts or 1)
-        full = ffi.new("bt_window *", {"x0": win.x0, "y0": win.y0, "x1": win.x1, "y1": win.y1, "target": win.target})
+        full = ffi.new("bt_window *", {"x0": win.x0, "y0": win.y0, "x1": win.x1, "y1": win.y1, "target": win.target,
+                                        "epoch": win.epoch})
         lib.bt_track_frame(t, full, arr, len(pts), out)
         for i in range(out.n_poses):
             p = out.pose[i]

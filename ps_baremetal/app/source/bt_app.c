@@ -110,7 +110,11 @@ static void write_window(bt_app *a) {
                a->plat->camera_window(a->plat->ctx, sx0, sy0, sx0 + wl - 1, sy0 + hl - 1) == 0) {
         readout = 1;
     }
-    if (readout) {
+    if (sensor) { /* the sensor crops; its window changes frames later than the IP's registers would: the
+                   * IP filters nothing (its frames are never larger than the image) */
+        wr(a, BT_REGS_ROI_START_ADDR, 0);
+        wr(a, BT_REGS_ROI_END_ADDR, (a->ip_width - 1) | (a->ip_height - 1) << 16);
+    } else if (readout) {
         wr(a, BT_REGS_ROI_START_ADDR, 0);
         wr(a, BT_REGS_ROI_END_ADDR, (wl - 1) | (hl - 1) << 16);
     } else {
@@ -145,7 +149,7 @@ static const bt_app_window *sensor_window_of(const bt_app *a, uint32_t frame) {
 
 /* the window a frame that started at cycle_start was captured with */
 static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
-    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1}, 0, 0, 0, 0};
+    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1, 0}, 0, 0, 0, 0};
     const bt_app_window *w = &none;
     for (int i = 0; i < a->n_win; i++)
         if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = &a->win[i]; /* written before it started */

@@ -27,10 +27,12 @@ typedef struct {
     double size;    /* pixel count (for the optional LED-size convention) */
 } bt_track_point;
 
-/* A camera window / region of interest, inclusive; target = the robot it is for, -1 = full frame. */
+/* A camera window / region of interest, inclusive; target = the robot it is for, -1 = full frame;
+ * epoch = the tracker's initialisations when it asked for the window (bt_track_window). */
 typedef struct {
     uint32_t x0, y0, x1, y1;
     int32_t target;
+    uint32_t epoch;
 } bt_window;
 
 typedef enum { BT_TRACK_INIT = 0, BT_TRACK_FAST = 1 } bt_track_state;
@@ -64,6 +66,8 @@ typedef struct {
     uint32_t reinits;         /* initialisation frames after the first */
     int initialised;          /* the first initialisation frame has been seen */
     int force_init;           /* a re-initialisation is due (a command, or a lost robot) */
+    uint32_t epoch;           /* initialisations so far: a window asked for before the last one is stale */
+    uint32_t stale;           /* frames with a stale window (left untracked) */
 } bt_tracker;
 
 enum { BT_POSE_LOST = 1, BT_POSE_INIT = 2, BT_POSE_CORRECTED = 4 };
@@ -85,7 +89,10 @@ typedef struct {
     bt_window next_window;                      /* the window the tracker wants next */
 } bt_track_out;
 
-typedef enum { BT_TRACK_OK = 0, BT_TRACK_BAD_CONFIG = -1, BT_TRACK_BAD_WINDOW = -2 } bt_track_status;
+/* BT_TRACK_STALE: the frame was captured with a window asked for before the last initialisation (a camera
+ * whose window takes effect frames later: a sensor, docs/camera.md); its robots may have other indices
+ * now, so it is not used (nothing emitted) */
+typedef enum { BT_TRACK_OK = 0, BT_TRACK_BAD_CONFIG = -1, BT_TRACK_BAD_WINDOW = -2, BT_TRACK_STALE = -3 } bt_track_status;
 
 bt_track_status bt_track_init(bt_tracker *t, const bt_track_config *cfg);
 /* a re-initialisation at the next frame (a command, or a robot powered on) */
@@ -93,7 +100,8 @@ void bt_track_reinit(bt_tracker *t);
 /* the window the next frame should cover: the whole frame (initialisation), or 2 roi_half + 1 pixels
  * square around the next robot, shifted inside the image: every fast frame has the same size */
 void bt_track_window(const bt_tracker *t, bt_window *w);
-/* One frame's region centres, captured with `used` (a window from bt_track_window). */
+/* One frame's region centres, captured with `used` (a window from bt_track_window, as it was asked for:
+ * it may be older than the last one when the camera takes windows with a latency). */
 bt_track_status bt_track_frame(bt_tracker *t, const bt_window *used, const bt_track_point *pts, int n,
                                bt_track_out *out);
 /* The ROI half size that keeps a robot moving at v_max (pixels/s) inside its window between two of

@@ -60,11 +60,13 @@ void bt_track_window(const bt_tracker *t, bt_window *w) {
         w->x1 = t->cfg.width - 1;
         w->y1 = t->cfg.height - 1;
         w->target = -1;
+        w->epoch = t->epoch;
         return;
     }
     span(r->x, t->cfg.roi_half, t->cfg.width, &w->x0, &w->x1);
     span(r->y, t->cfg.roi_half, t->cfg.height, &w->y0, &w->y1);
     w->target = t->next;
+    w->epoch = t->epoch;
 }
 
 uint32_t bt_track_roi_half(double spacing_max, double v_max, double f_roi, uint32_t robots, double margin) {
@@ -187,6 +189,7 @@ static void initialise(bt_tracker *t, const bt_track_point *p, int n, bt_track_o
     unpaired(o, p, used, n);
     t->force_init = 0;
     t->next = 0;
+    t->epoch++;
     t->state = BT_TRACK_INIT;
     for (int r = 0; r < (int)t->cfg.robots; r++)
         if (t->robot[r].valid && !t->robot[r].lost) {
@@ -262,7 +265,10 @@ bt_track_status bt_track_frame(bt_tracker *t, const bt_window *used, const bt_tr
         n = BT_TRACK_MAX_POINTS;
     }
     bt_track_status rc = BT_TRACK_OK;
-    if (used->target < 0) {
+    if (t->initialised && used->epoch != t->epoch) {
+        rc = BT_TRACK_STALE;
+        t->stale++;
+    } else if (used->target < 0) {
         if (t->initialised) t->reinits++;
         t->initialised = 1;
         initialise(t, pts, n, out);
