@@ -18,6 +18,7 @@ from tests.top.ps7_bfm import Ps7Bfm
 BASE = 0x43C0_0000
 A = {name: BASE + r["address"] for name, r in regs.REGISTERS.items()}
 CAM_NS = float(os.environ.get("BT_CAM_NS", "11.765"))  # 85 MHz CameraLink pixel clock
+PAR_W = int(os.environ.get("BT_PAR_W", "0"))  # bt_zed_pl's PARALLEL_W_G: 0 CameraLink, 10 MT9V034, 12 MT9P031
 
 
 def spots(w: int, h: int, n: int, seed: int) -> np.ndarray:
@@ -77,6 +78,30 @@ class Tb:
                 await RisingEdge(clk)
         d.Cam_Fval.value = 0
         for _ in range(4):
+            await RisingEdge(clk)
+
+    async def sensor(self, img: np.ndarray, hblank: int, vblank_rows: int, rng):
+        """A parallel sensor (MT9V034/MT9P031 timing, docs/camera.md): one pixel a clock on
+        Cam_Data(PAR_W - 1 downto 0), the 8-bit pixel in its top bits and noise below (the IP must drop
+        it), LINE_VALID for each row's pixels, then hblank clocks low; FRAME_VALID from a clock before
+        the first row to a clock after the last; vblank_rows rows of blanking after the frame."""
+        d, clk = self.dut, self.dut.Cam_Clk
+        h, w = img.shape
+        low = rng.integers(0, 1 << (PAR_W - 8), size=img.shape)
+        words = (img.astype(np.int64) << (PAR_W - 8)) | low
+        d.Cam_Fval.value = 1
+        await RisingEdge(clk)
+        for y in range(h):
+            d.Cam_Lval.value = 1
+            for v in words[y].tolist():
+                d.Cam_Data.value = v
+                await RisingEdge(clk)
+            d.Cam_Lval.value = 0
+            d.Cam_Data.value = int(rng.integers(0, 1 << PAR_W))  # the bus between lines: anything
+            for _ in range(hblank):
+                await RisingEdge(clk)
+        d.Cam_Fval.value = 0
+        for _ in range(vblank_rows * (w + hblank)):
             await RisingEdge(clk)
 
     async def results(self, frames: int, limit=400000):
@@ -320,4 +345,30 @@ async def pl_reset_while_the_camera_runs_clears_the_camera_side(dut):
                                                                                      run_frame(img, cfg).regions))
     assert records == [{"frame": 0, "width": 60, "height": 20, "flags": 0,
                         "regions": len(run_frame(img, cfg).regions)}]
+    assert await tb.rd("cam_fifo_lost") == 0
+
+
+@cocotb.test()
+async def parallel_sensor_frames_match_the_golden_model(dut):
+    """bt_zed_pl with PARALLEL_W_G = 10 (MT9V034 at 26.66 MHz) or 12 (MT9P031 at 96 MHz): two sensor windows
+    of the tracker's widths, 98 x 40 (32 beats + 2 pixels a line) and 100 x 24 (33 beats + 1), with each
+    sensor's row blanking (MT9V034: the 690-clock minimum row; MT9P031: 2 (W/2 + 450) clocks), through
+    the packer and the clock crossing; camera_format 0: the beats' keep marks the pixels."""
+    tb = Tb(dut)
+    await tb.reset()
+    rng = np.random.default_rng(7)
+    await tb.wr("threshold", 100)
+    await tb.wr("camera_format", 0)
+    await tb.wr("control", 1)
+    frames = [spots(98, 40, 4, 11), spots(100, 24, 3, 12)]
+    for img in frames:
+        w = img.shape[1]
+        row = max(w + 61, 690) if PAR_W == 10 else 2 * max(w // 2 + 450, 486)
+        await tb.sensor(img, row - w, 4 if PAR_W == 10 else 9, rng)
+    regions, records = await tb.results(2)
+    cfg = Config(threshold=100)
+    want = [run_frame(img, cfg).regions for img in frames]
+    assert collections.Counter(map(region_key, regions)) == collections.Counter(map(region_key, want[0] + want[1]))
+    assert records == [{"frame": k, "width": img.shape[1], "height": img.shape[0], "flags": 0,
+                        "regions": len(want[k])} for k, img in enumerate(frames)]
     assert await tb.rd("cam_fifo_lost") == 0

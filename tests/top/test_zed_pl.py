@@ -10,15 +10,16 @@ from blobtrack.workspace import ROOT
 SOURCES = [ROOT / f for f in RTL_FILES + TOP_FILES if "bt_zed_top" not in f]
 
 
-def _run(tmp_path, cam_ns, tests, expected):
+def _run(tmp_path, cam_ns, tests, expected, parallel_w=0):
     from cocotb_tools.runner import get_results, get_runner
 
-    env = {"BT_CAM_NS": str(cam_ns),
+    env = {"BT_CAM_NS": str(cam_ns), "BT_PAR_W": str(parallel_w),
            "PYTHONPATH": os.pathsep.join([str(ROOT), str(Path(__file__).parent), os.environ.get("PYTHONPATH", "")])}
     runner = get_runner("ghdl")
     build = tmp_path / "sim_build"
     runner.build(sources=SOURCES, hdl_toplevel="bt_zed_pl", build_args=["--std=08"], build_dir=build, always=True)
     results = runner.test(hdl_toplevel="bt_zed_pl", test_module="tests.top.cocotb_zed_pl", test_args=["--std=08"],
+                          parameters={"PARALLEL_W_G": parallel_w} if parallel_w else {},
                           build_dir=build, plusargs=["--ieee-asserts=disable"], extra_env=env, testcase=tests)
     total, failed = get_results(results)
     assert total == expected and failed == 0, f"{failed} of {total} cocotb tests failed (see {results})"
@@ -45,3 +46,9 @@ PS7_TESTS = ["ps7_bursts_of_1_to_16_beats_are_served_beat_by_beat", "ps7_narrow_
 def test_zed_pl_serves_the_ps7_axi3_port(tmp_path):
     """The PS7's M_AXI_GP0 is AXI3 (IDs, bursts of 1..16 beats, narrow beats): tests/top/ps7_bfm.py."""
     _run(tmp_path, 11.765, PS7_TESTS, len(PS7_TESTS))
+
+
+@pytest.mark.parametrize("width,pix_ns", [(10, 37.509), (12, 10.417)], ids=["mt9v034-d10-26.66mhz", "mt9p031-d12-96mhz"])
+def test_zed_pl_takes_a_parallel_sensor(tmp_path, width, pix_ns):
+    """The parallel sensor input (bt_parallel_in, PARALLEL_W_G) against the golden model (docs/camera.md)."""
+    _run(tmp_path, pix_ns, ["parallel_sensor_frames_match_the_golden_model"], 1, parallel_w=width)

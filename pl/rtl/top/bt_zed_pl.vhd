@@ -22,6 +22,10 @@ entity bt_zed_pl is
     JQ_G        : positive := join_for(MAX_W_G);  -- the worst-case bound
     FIFO_G      : positive := 64;
     BAYER_G     : boolean  := false;
+    -- 0: the camera is CameraLink base (3 pixels a clock on Cam_Data, Cam_Dval); 10 or 12: a parallel
+    -- sensor (MT9V034, MT9P031) on Cam_Data(PARALLEL_W_G - 1 downto 0), one pixel a clock, packed into
+    -- beats by bt_parallel_in (Cam_Dval unused); docs/camera.md
+    PARALLEL_W_G : natural := 0;
     BASE_ADDR_G : natural  := 16#43C00000#   -- M_AXI_GP0 window of the PS7
   );
   port (
@@ -59,7 +63,7 @@ entity bt_zed_pl is
     s_axi_rlast   : out std_logic;
     s_axi_rvalid  : out std_logic;
     s_axi_rready  : in  std_logic;
-    -- CameraLink base, camera clock domain
+    -- CameraLink base (or a parallel sensor: PARALLEL_W_G), camera clock domain
     Cam_Clk       : in  std_logic;
     Cam_Fval      : in  std_logic;
     Cam_Lval      : in  std_logic;
@@ -91,6 +95,9 @@ architecture rtl of bt_zed_pl is
   signal c_data, t_data, g_data, s_data : std_logic_vector(23 downto 0);
   signal c_keep, t_keep, g_keep, s_keep : std_logic_vector(2 downto 0);
   signal use_pattern, irq_f, cam_ovf : std_logic;
+  signal p_fv, p_lv, p_dv : std_logic;
+  signal p_data : std_logic_vector(23 downto 0);
+  signal p_keep : std_logic_vector(2 downto 0);
   signal cam_lost : unsigned(15 downto 0);
 begin
   -- FCLK_RESET0_N into each clock domain; the camera side is reset with the core (its pointers, its
@@ -127,11 +134,27 @@ begin
               m_arprot => l_arprot, m_arvalid => l_arvalid, m_arready => l_arready, m_rdata => l_rdata,
               m_rresp => l_rresp, m_rvalid => l_rvalid, m_rready => l_rready);
 
-  -- the receiver marks every pixel of a beat valid; camera_format.line_width removes the padding
+  -- CameraLink: the receiver marks every pixel of a beat valid; camera_format.line_width removes the
+  -- padding. A parallel sensor: its pixels packed into beats, the last of a line keeping its own pixels.
+  g_cameralink : if PARALLEL_W_G = 0 generate
+    p_fv <= i_fv;
+    p_lv <= i_lv;
+    p_dv <= i_dv;
+    p_data <= i_data;
+    p_keep <= "111";
+  end generate;
+  g_parallel : if PARALLEL_W_G > 0 generate
+    u_pack : entity work.bt_parallel_in
+      generic map (DATA_W_G => PARALLEL_W_G)
+      port map (Clk => Cam_Clk, Rst => cam_rst, In_Fv => i_fv, In_Lv => i_lv,
+                In_Data => i_data(PARALLEL_W_G - 1 downto 0), Out_Fv => p_fv, Out_Lv => p_lv, Out_Dv => p_dv,
+                Out_Data => p_data, Out_Keep => p_keep);
+  end generate;
+
   u_cdc : entity work.bt_cdc_fifo
     generic map (DEPTH_LOG2_G => 4)
-    port map (Cam_Clk => Cam_Clk, Cam_Rst => cam_rst, Cam_Fv => i_fv, Cam_Lv => i_lv, Cam_Dv => i_dv,
-              Cam_Data => i_data, Cam_Keep => "111", Cam_Overflow => cam_ovf, Clk => Clk, Rst => rst,
+    port map (Cam_Clk => Cam_Clk, Cam_Rst => cam_rst, Cam_Fv => p_fv, Cam_Lv => p_lv, Cam_Dv => p_dv,
+              Cam_Data => p_data, Cam_Keep => p_keep, Cam_Overflow => cam_ovf, Clk => Clk, Rst => rst,
               Out_Fv => c_fv, Out_Lv => c_lv, Out_Dv => c_dv, Out_Data => c_data, Out_Keep => c_keep,
               Out_Lost => cam_lost);
 
