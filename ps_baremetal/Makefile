@@ -16,7 +16,7 @@ LDFLAGS := $(ARCH) -T platform/zynq/link.ld -Wl,--gc-sections -nostartfiles -spe
 COMMON  := $(wildcard lib/source/*.c) $(wildcard app/source/*.c) \
            platform/zynq/main.c platform/zynq/gic.c platform/zynq/timer.c platform/zynq/uart.c \
            platform/zynq/mmu.c platform/zynq/l2c.c platform/zynq/irq.c platform/zynq/xcan.c platform/zynq/zynq_clk.c
-ZED     := $(COMMON) platform/zynq/ip_mmio.c platform/zynq/can_xcan.c platform/zynq/cdns_i2c.c platform/zynq/camera_i2c.c
+ZED     := $(COMMON) platform/zynq/ip_mmio.c platform/zynq/can_xcan.c platform/zynq/cdns_i2c.c platform/zynq/zynq_gpio.c platform/zynq/camera_i2c.c
 QEMU    := $(COMMON) platform/zynq/ip_replay.c platform/zynq/can_log.c platform/zynq/camera_none.c
 HEADERS := $(wildcard include/*.h lib/include/*.h app/include/*.h platform/zynq/*.h)
 

@@ -7,8 +7,22 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tests.camera.sensors import (BUS, ID, MT9P031, MT9V034, NACK_ADDR, NACK_DATA, OK, RANGE, STOPPED,
-                                  TIMEOUT, Bus, lib, model, readout)
+from tests.camera.sensors import (
+    BUS,
+    ID,
+    MT9P031,
+    MT9V034,
+    NACK_ADDR,
+    NACK_DATA,
+    OK,
+    RANGE,
+    STOPPED,
+    TIMEOUT,
+    Bus,
+    lib,
+    model,
+    readout,
+)
 
 V_PIXCLK = 26_660_000  # MTV-8: the data sheets' master clock
 P_PIXCLK = 96_000_000  # MTP-8
@@ -53,7 +67,7 @@ def test_probe_tells_an_empty_bus_from_an_unknown_chip():
 @pytest.mark.parametrize("kind", [MT9V034, MT9P031])
 def test_start_leaves_a_streaming_sensor_with_manual_exposure_and_the_full_window(kind):
     """MTV-4/MTP-4: reset, automatic exposure and gain off (MT9V034 R0xAF = 0), output on (R0x07)."""
-    ffi, l, m, bus, s = opened(kind)
+    _ffi, l, m, _bus, _s = opened(kind)
     l.bt_sm_frame_end(m)
     f = readout(m)
     full = (752, 480) if kind == MT9V034 else (2592, 1944)
@@ -78,7 +92,7 @@ def expected_window(kind, x0, y0, w, h):
 @settings(max_examples=60, deadline=None)
 @given(st.integers(0, 751), st.integers(0, 479), st.integers(1, 800), st.integers(1, 500))
 def test_mt9v034_windows_are_aligned_read_one_frame_later_and_keep_the_row_time(x0, y0, w, h):
-    ffi, l, m, bus, s = opened(MT9V034)
+    ffi, l, m, _bus, s = opened(MT9V034)
     l.bt_sm_frame_end(m)
     before = readout(m)
     got = ffi.new("bt_sensor_window *")
@@ -98,7 +112,7 @@ def test_mt9v034_windows_are_aligned_read_one_frame_later_and_keep_the_row_time(
 @settings(max_examples=40, deadline=None)
 @given(st.integers(0, 2591), st.integers(0, 1943), st.integers(1, 2600), st.integers(1, 2000))
 def test_mt9p031_windows_are_aligned_and_written_minus_one(x0, y0, w, h):
-    ffi, l, m, bus, s = opened(MT9P031)
+    ffi, l, m, _bus, s = opened(MT9P031)
     got = ffi.new("bt_sensor_window *")
     assert l.bt_sensor_set_window(s, window(ffi, x0, y0, w, h), got) == OK
     want = expected_window(MT9P031, x0, y0, w, h)
@@ -134,7 +148,7 @@ def test_mt9v034_window_is_one_transaction_of_six_registers():
 
 def test_exposure_is_rows_of_the_row_time_and_takes_effect_two_frames_later():
     """MTV-7 (t_INT in rows of R0x04 + R0x05 clocks), MTV-9 (a new integration time: frame n + 2)."""
-    ffi, l, m, bus, s = opened(MT9V034, exposure_us=1000)
+    ffi, l, m, _bus, s = opened(MT9V034, exposure_us=1000)
     for _ in range(3):
         l.bt_sm_frame_end(m)
     row = readout(m)["row_clocks"]
@@ -157,7 +171,7 @@ def test_exposure_is_rows_of_the_row_time_and_takes_effect_two_frames_later():
 @pytest.mark.parametrize("milli,code", [(1000, 16), (1500, 24), (2000, 32), (4000, 64), (2030, 32)])
 def test_mt9v034_gain_register(milli, code):
     """MTV-7: R0x35 analog gain, 16 = 1x .. 64 = 4x (Linux MT9V032_ANALOG_GAIN_MIN/MAX)."""
-    ffi, l, m, bus, s = opened(MT9V034)
+    _ffi, l, m, _bus, s = opened(MT9V034)
     assert l.bt_sensor_set_gain(s, milli) == OK
     assert m.pending[0x35] == code and s.gain_milli == code * 1000 // 16
 
@@ -168,7 +182,7 @@ def test_mt9p031_gain_stages(milli, code):
     """MTP-6: R0x35 as Linux mt9p031_s_ctrl encodes V4L2_CID_GAIN (eighths: up to 32 the second analog
     stage, up to 64 the first doubled, above it the digital stage in steps of 8); the model decodes the
     register into the gain the sensor applies."""
-    ffi, l, m, bus, s = opened(MT9P031)
+    _ffi, l, m, _bus, s = opened(MT9P031)
     assert l.bt_sensor_set_gain(s, milli) == OK
     assert m.pending[0x35] == code
     l.bt_sm_frame_end(m)
@@ -177,7 +191,7 @@ def test_mt9p031_gain_stages(milli, code):
 
 @pytest.mark.parametrize("kind,bad", [(MT9V034, 999), (MT9V034, 4001), (MT9P031, 128001)])
 def test_a_gain_out_of_range_writes_nothing(kind, bad):
-    ffi, l, m, bus, s = opened(kind)
+    _ffi, l, m, _bus, s = opened(kind)
     writes = m.writes
     assert l.bt_sensor_set_gain(s, bad) == RANGE and m.writes == writes
 
@@ -185,7 +199,7 @@ def test_a_gain_out_of_range_writes_nothing(kind, bad):
 def test_mt9v034_default_timing_is_the_data_sheets_frame():
     """MTV-8: with the data sheet's default blanking (94 clocks, 45 rows) the full frame takes
     (480 + 45) x (752 + 94) + 4 = 444,154 master clocks (MT9V024 data sheet: 16.66 ms at 26.66 MHz)."""
-    ffi, l, m, bus, s = opened(MT9V034, exposure_us=100)
+    _ffi, l, m, _bus, s = opened(MT9V034, exposure_us=100)
     assert l.bt_sensor_set_blanking(s, 94, 45) == OK
     assert round(l.bt_sensor_frame_time(s) * V_PIXCLK) == 444_154
     l.bt_sm_frame_end(m)
@@ -197,7 +211,7 @@ def test_mt9v034_default_timing_is_the_data_sheets_frame():
 def test_mt9p031_frame_rates_of_its_data_sheet(w, h, fps):
     """MTP-8: the data sheet's Table 10 (frame rates at 96 MHz, minimum horizontal blanking, default vertical
     blanking, shutter below the frame): within 1.5 % (the table rounds to whole frames a second)."""
-    ffi, l, m, bus, s = opened(MT9P031, exposure_us=100)
+    ffi, l, m, _bus, s = opened(MT9P031, exposure_us=100)
     assert l.bt_sensor_set_window(s, window(ffi, 0, 0, w, h), ffi.NULL) == OK
     assert 1 / l.bt_sensor_frame_time(s) == pytest.approx(fps, rel=0.015)
     for _ in range(2):  # the reset value's long exposure leaves the pipeline after two frames (MTP-7)
@@ -208,7 +222,7 @@ def test_mt9p031_frame_rates_of_its_data_sheet(w, h, fps):
 def test_the_thesis_fast_tracking_rates():
     """Thesis 5.1.2: f_ROI 205 Hz with a 360 x 360 window on the MT9P031 (here at the minimum vertical
     blanking of 9 rows, MTP-8)."""
-    ffi, l, m, bus, s = opened(MT9P031, exposure_us=100)
+    ffi, l, _m, _bus, s = opened(MT9P031, exposure_us=100)
     assert l.bt_sensor_set_blanking(s, 0, 9) == OK
     assert l.bt_sensor_set_window(s, window(ffi, 1000, 800, 360, 360), ffi.NULL) == OK
     assert 1 / l.bt_sensor_frame_time(s) == pytest.approx(205, rel=0.02)

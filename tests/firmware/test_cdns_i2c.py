@@ -10,9 +10,11 @@ from cffi import FFI
 from tests.camera.sensors import lib as sensor_lib
 from tests.camera.sensors import model as sensor_model
 from tests.firmware.cdns_i2c_model import ACK_EN, HOLD, MS, NEA, CdnsI2cModel
+from tests.firmware.zynq_gpio_model import DIRM, OUTEN, ZynqGpioModel
 
-SRC = [ROOT / "ps_baremetal/platform/zynq/cdns_i2c.c"]
-HDRS = [ROOT / "ps_baremetal/platform/zynq/cdns_i2c.h", ROOT / "ps_baremetal/lib/include/bt_i2c.h"]
+SRC = [ROOT / "ps_baremetal/platform/zynq/cdns_i2c.c", ROOT / "ps_baremetal/platform/zynq/zynq_gpio.c"]
+HDRS = [ROOT / "ps_baremetal/platform/zynq/cdns_i2c.h", ROOT / "ps_baremetal/lib/include/bt_i2c.h",
+        ROOT / "ps_baremetal/platform/zynq/zynq_gpio.h"]
 ffi = FFI()
 ffi.cdef("""
 typedef struct {
@@ -20,13 +22,21 @@ typedef struct {
     uint64_t (*now_us)(void *ctx);
     void (*scl)(void *ctx, int level); int (*sda)(void *ctx); void (*set_sda)(void *ctx, int level);
     void (*delay_us)(void *ctx, uint32_t us);
-    void *ctx; uint32_t ref_hz; uint32_t scl_hz; uint32_t div_a, div_b;
+    void *ctx; void *pin_ctx; uint32_t ref_hz; uint32_t scl_hz; uint32_t div_a, div_b;
     uint32_t transfers, nacks, arbitration_lost, timeouts, recoveries, recovery_failures;
 } cdns_i2c_dev;
 uint32_t cdns_i2c_divisors(uint32_t ref_hz, uint32_t scl_hz, uint32_t *div_a, uint32_t *div_b);
 int cdns_i2c_init(cdns_i2c_dev *d, uint32_t scl_hz);
 int cdns_i2c_xfer(void *dev, uint8_t addr, const uint8_t *w, size_t wlen, uint8_t *r, size_t rlen);
 int cdns_i2c_recover(cdns_i2c_dev *d);
+typedef struct {
+    uint32_t (*rd)(void *ctx, uint32_t off); void (*wr)(void *ctx, uint32_t off, uint32_t v); void *ctx;
+    void (*delay_us)(void *ctx, uint32_t us); unsigned scl, sda;
+} zynq_gpio_pins;
+void zynq_gpio_i2c_scl(void *pins, int level);
+int zynq_gpio_i2c_sda(void *pins);
+void zynq_gpio_i2c_set_sda(void *pins, int level);
+void zynq_gpio_i2c_delay(void *pins, uint32_t us);
 """)
 LIB = ffi.dlopen(str(shared_library("cdns_i2c", SRC, HDRS, [ROOT / "ps_baremetal/lib/include"])))
 OK, NACK_ADDR, NACK_DATA, ARB_LOST, TIMEOUT, BUSY, ARG = 0, -1, -2, -3, -4, -5, -6
@@ -219,3 +229,27 @@ def test_the_sensor_driver_over_the_controller():
     assert sl.bt_sensor_set_window(s, win, sffi.NULL) == 0
     assert [sm.pending[r] for r in range(1, 5)] == [101, 45, 98, 98] and sm.pending[0x35] == 32
     assert sm.violations == 0 and m.repeated_starts >= 1  # the chip-id read: write, repeated start, read
+
+
+def test_recovery_through_the_zedboards_emio_gpio_pins():
+    """ZedBoard wiring (bt_zed_top, docs/camera.md): the recovery clocks SCL through EMIO GPIO 0 and reads SDA
+    on GPIO 1 (zynq_gpio.c against the GPIO model of docs/hardware.md GPIO-1..3); afterwards both pins are
+    released (output disabled) and the transfer goes on."""
+    m = CdnsI2cModel(ref_hz=CPU_1X_ZED)
+    gpio = ZynqGpioModel(m)
+    keep = [ffi.callback("uint32_t(void *, uint32_t)", lambda _c, off: gpio.read(off)),
+            ffi.callback("void(void *, uint32_t, uint32_t)", lambda _c, off, v: gpio.write(off, v)),
+            ffi.callback("void(void *, uint32_t)", lambda _c, us: m.advance(us))]
+    pins = ffi.new("zynq_gpio_pins *", {"rd": keep[0], "wr": keep[1], "delay_us": keep[2], "scl": 0, "sda": 1})
+    dev = Dev(m, recovery=False)
+    dev.d.scl = ffi.cast("void (*)(void *, int)", ffi.addressof(LIB, "zynq_gpio_i2c_scl"))
+    dev.d.sda = ffi.cast("int (*)(void *)", ffi.addressof(LIB, "zynq_gpio_i2c_sda"))
+    dev.d.set_sda = ffi.cast("void (*)(void *, int)", ffi.addressof(LIB, "zynq_gpio_i2c_set_sda"))
+    dev.d.delay_us = ffi.cast("void (*)(void *, uint32_t)", ffi.addressof(LIB, "zynq_gpio_i2c_delay"))
+    dev.d.pin_ctx = pins
+    assert LIB.cdns_i2c_init(dev.d, 400_000) == 0
+    m.devices[0x48] = lambda w, n: b"\x24" * n
+    m.sda_held_clocks = 6
+    assert dev.xfer(0x48, b"\x00", 1) == (OK, b"\x24")
+    assert m.scl_pulses >= 6 and dev.d.recoveries == 1
+    assert gpio.regs[OUTEN] & 0b11 == 0 and gpio.regs[DIRM] & 0b11  # both released, both were outputs

@@ -19,6 +19,7 @@ async def start(dut) -> Ps7Bfm:
     for s in (dut.cl_clk, dut.cl_fval, dut.cl_lval, dut.cl_dval, dut.dev_scl_low, dut.dev_sda_low, dut.can_tx_ps):
         s.value = 0
     dut.cl_data.value = 0
+    dut.gpio_o.value, dut.gpio_tn.value = 0, 0  # EMIO GPIO outputs disabled, as after reset
     dut.can_rx.value = 1
     await ps.release_reset(8)
     await ClockCycles(dut.aclk, 12)
@@ -92,3 +93,30 @@ async def interrupt_lines_reach_irq_f2p_0_and_1(dut):
     await ps.write32(A["irq_status"], 0b10)
     await ClockCycles(dut.aclk, 4)
     assert int(dut.irq.value) & 0b01 == 0
+
+
+@cocotb.test()
+async def gpio_0_and_1_pull_the_i2c_lines_for_bus_recovery(dut):
+    """docs/camera.md: EMIO GPIO 0/1 enabled as outputs driving 0 pull SCL/SDA low beside the controller
+    (open-drain wired AND); disabled (EMIOGPIOTN 0, the reset state) they leave the lines alone; both pads
+    are read back on EMIO GPIO 0/1 (a device holding SDA low is seen there)."""
+    await start(dut)
+    I2cEmio(dut.scl_o, dut.scl_tn), I2cEmio(dut.sda_o, dut.sda_tn)  # the controller releases both
+    dut.gpio_o.value, dut.gpio_tn.value = 0, 0
+    await Timer(20, unit="ns")
+    assert (int(dut.scl_pad.value), int(dut.sda_pad.value)) == (1, 1) and int(dut.gpio_i.value) == 0b11
+    dut.gpio_tn.value = 0b01  # GPIO 0 output, driving 0
+    await Timer(20, unit="ns")
+    assert (int(dut.scl_pad.value), int(dut.sda_pad.value)) == (0, 1) and int(dut.scl_i.value) == 0
+    assert int(dut.gpio_i.value) == 0b10
+    dut.gpio_o.value = 0b01  # GPIO 0 output, driving 1: released (open drain)
+    await Timer(20, unit="ns")
+    assert int(dut.scl_pad.value) == 1
+    dut.gpio_tn.value, dut.gpio_o.value = 0b10, 0b00  # GPIO 1 pulls SDA
+    await Timer(20, unit="ns")
+    assert (int(dut.scl_pad.value), int(dut.sda_pad.value)) == (1, 0) and int(dut.sda_i.value) == 0
+    dut.gpio_tn.value = 0
+    dut.dev_sda_low.value = 1  # a device holds SDA: GPIO 1 reads it
+    await Timer(20, unit="ns")
+    assert int(dut.gpio_i.value) == 0b01
+    dut.dev_sda_low.value = 0

@@ -7,7 +7,7 @@ from blobtrack.rtl.files import ALL_FILES, PS7_SIM_FILES
 from blobtrack.workspace import ROOT
 
 TESTS = ["ps7_bursts_reach_the_ip_with_ids_and_rlast", "i2c_pads_follow_the_emio_tristate_polarity",
-         "interrupt_lines_reach_irq_f2p_0_and_1"]
+         "interrupt_lines_reach_irq_f2p_0_and_1", "gpio_0_and_1_pull_the_i2c_lines_for_bus_recovery"]
 
 
 def test_zed_top_with_the_ps7_model(tmp_path):

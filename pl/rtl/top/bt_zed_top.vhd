@@ -94,7 +94,9 @@ architecture rtl of bt_zed_top is
       MAXIGP0BVALID : in std_logic; MAXIGP0BREADY : out std_logic;
       EMIOCAN0PHYTX : out std_logic; EMIOCAN0PHYRX : in std_logic;
       EMIOI2C0SCLI : in std_logic; EMIOI2C0SCLO : out std_logic; EMIOI2C0SCLTN : out std_logic;
-      EMIOI2C0SDAI : in std_logic; EMIOI2C0SDAO : out std_logic; EMIOI2C0SDATN : out std_logic
+      EMIOI2C0SDAI : in std_logic; EMIOI2C0SDAO : out std_logic; EMIOI2C0SDATN : out std_logic;
+      EMIOGPIOI : in std_logic_vector(63 downto 0); EMIOGPIOO : out std_logic_vector(63 downto 0);
+      EMIOGPIOTN : out std_logic_vector(63 downto 0)
     );
   end component;
 
@@ -121,6 +123,8 @@ architecture rtl of bt_zed_top is
   signal rresp, bresp : std_logic_vector(1 downto 0);
   signal irq_region, irq_frame : std_logic;
   signal scl_i, scl_o, scl_tn, scl_t, sda_i, sda_o, sda_tn, sda_t : std_logic;
+  signal gpio_i, gpio_o, gpio_tn : std_logic_vector(63 downto 0);
+  signal gpio_scl_low, gpio_sda_low : std_logic;
 begin
   u_ps7 : PS7
     port map (
@@ -141,15 +145,22 @@ begin
       MAXIGP0WREADY => wready, MAXIGP0BID => bid, MAXIGP0BRESP => bresp, MAXIGP0BVALID => bvalid,
       MAXIGP0BREADY => bready, EMIOCAN0PHYTX => can_tx, EMIOCAN0PHYRX => can_rx,
       EMIOI2C0SCLI => scl_i, EMIOI2C0SCLO => scl_o, EMIOI2C0SCLTN => scl_tn,
-      EMIOI2C0SDAI => sda_i, EMIOI2C0SDAO => sda_o, EMIOI2C0SDATN => sda_tn);
+      EMIOI2C0SDAI => sda_i, EMIOI2C0SDAO => sda_o, EMIOI2C0SDATN => sda_tn,
+      EMIOGPIOI => gpio_i, EMIOGPIOO => gpio_o, EMIOGPIOTN => gpio_tn);
 
   -- I2C: the controller drives low or releases the line. The PS7's EMIO tristate outputs are active
   -- low (..TN = 0: released); an IOBUF's T is active high (1: high impedance), so they are inverted
   -- here as Xilinx's processing_system7 wrapper does (docs/pl/top.md, ../shared/FACTS.md)
-  scl_t <= not scl_tn;
-  sda_t <= not sda_tn;
-  u_scl : IOBUF port map (I => scl_o, T => scl_t, O => scl_i, IO => i2c_scl);
-  u_sda : IOBUF port map (I => sda_o, T => sda_t, O => sda_i, IO => i2c_sda);
+  -- Bus recovery (docs/camera.md): EMIO GPIO 0 and 1 (GPIO bank 2, bits 0 and 1) also pull SCL and SDA
+  -- low when enabled as outputs driving 0 (EMIOGPIOTN is the output enable, as for the I2C pins), an
+  -- open-drain wired AND with the controller; both pads are read back on EMIO GPIO 0 and 1.
+  gpio_scl_low <= gpio_tn(0) and not gpio_o(0);
+  gpio_sda_low <= gpio_tn(1) and not gpio_o(1);
+  scl_t <= not scl_tn and not gpio_scl_low;
+  sda_t <= not sda_tn and not gpio_sda_low;
+  u_scl : IOBUF port map (I => scl_o and not gpio_scl_low, T => scl_t, O => scl_i, IO => i2c_scl);
+  u_sda : IOBUF port map (I => sda_o and not gpio_sda_low, T => sda_t, O => sda_i, IO => i2c_sda);
+  gpio_i <= (63 downto 2 => '0') & sda_i & scl_i;
 
   u_bufg_core : BUFG port map (I => fclk_v(0), O => clk);
   u_bufg_cam  : BUFG port map (I => cl_clk, O => cam_clk);

@@ -39,7 +39,9 @@ entity PS7 is
     MAXIGP0BVALID : in std_logic; MAXIGP0BREADY : out std_logic;
     EMIOCAN0PHYTX : out std_logic; EMIOCAN0PHYRX : in std_logic;
     EMIOI2C0SCLI : in std_logic; EMIOI2C0SCLO : out std_logic; EMIOI2C0SCLTN : out std_logic;
-    EMIOI2C0SDAI : in std_logic; EMIOI2C0SDAO : out std_logic; EMIOI2C0SDATN : out std_logic
+    EMIOI2C0SDAI : in std_logic; EMIOI2C0SDAO : out std_logic; EMIOI2C0SDATN : out std_logic;
+    EMIOGPIOI : in std_logic_vector(63 downto 0); EMIOGPIOO : out std_logic_vector(63 downto 0);
+    EMIOGPIOTN : out std_logic_vector(63 downto 0)
   );
 end entity;
 
@@ -56,10 +58,12 @@ begin
   MAXIGP0WVALID <= ps_wvalid; MAXIGP0BREADY <= ps_bready;
   EMIOCAN0PHYTX <= ps_can_tx;
   EMIOI2C0SCLO <= ps_scl_o; EMIOI2C0SCLTN <= ps_scl_tn; EMIOI2C0SDAO <= ps_sda_o; EMIOI2C0SDATN <= ps_sda_tn;
+  EMIOGPIOO <= ps_gpio_o; EMIOGPIOTN <= ps_gpio_tn;
 
   ps_aclk <= MAXIGP0ACLK;
   ps_arready <= MAXIGP0ARREADY; ps_rdata <= MAXIGP0RDATA; ps_rid <= MAXIGP0RID; ps_rresp <= MAXIGP0RRESP;
   ps_rlast <= MAXIGP0RLAST; ps_rvalid <= MAXIGP0RVALID; ps_awready <= MAXIGP0AWREADY; ps_wready <= MAXIGP0WREADY;
   ps_bid <= MAXIGP0BID; ps_bresp <= MAXIGP0BRESP; ps_bvalid <= MAXIGP0BVALID;
   ps_irq <= IRQF2P; ps_can_rx <= EMIOCAN0PHYRX; ps_scl_i <= EMIOI2C0SCLI; ps_sda_i <= EMIOI2C0SDAI;
+  ps_gpio_i <= EMIOGPIOI;
 end architecture;

@@ -19,6 +19,7 @@ package bt_ps7_bfm_pkg is
   signal ps_awprot, ps_arprot : std_logic_vector(2 downto 0) := (others => '0');
   signal ps_awvalid, ps_arvalid, ps_wvalid, ps_wlast, ps_bready, ps_rready : std_logic := '0';
   signal ps_scl_o, ps_scl_tn, ps_sda_o, ps_sda_tn, ps_can_tx : std_logic := '0';
+  signal ps_gpio_o, ps_gpio_tn : std_logic_vector(63 downto 0) := (others => '0');
   -- inputs of the PS7
   signal ps_awready, ps_arready, ps_wready, ps_bvalid, ps_rvalid, ps_rlast : std_logic := '0';
   signal ps_bid, ps_rid : std_logic_vector(11 downto 0) := (others => '0');
@@ -26,4 +27,5 @@ package bt_ps7_bfm_pkg is
   signal ps_rdata : std_logic_vector(31 downto 0) := (others => '0');
   signal ps_irq : std_logic_vector(19 downto 0) := (others => '0');
   signal ps_aclk, ps_scl_i, ps_sda_i, ps_can_rx : std_logic := '0';
+  signal ps_gpio_i : std_logic_vector(63 downto 0) := (others => '0');
 end package;

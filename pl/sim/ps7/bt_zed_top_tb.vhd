@@ -33,6 +33,8 @@ entity bt_zed_top_tb is
     scl_o, scl_tn, sda_o, sda_tn : in std_logic;   -- the I2C controller's EMIO outputs
     scl_i, sda_i : out std_logic;                  -- what the controller reads back
     dev_scl_low, dev_sda_low : in std_logic;       -- a device on the bus pulling a line low
+    gpio_o, gpio_tn : in std_logic_vector(1 downto 0);  -- EMIO GPIO 0 and 1 (bus recovery)
+    gpio_i : out std_logic_vector(1 downto 0);
     scl_pad, sda_pad : out std_logic;              -- the level on the pads
     can_tx_ps : in std_logic; can_rx_ps : out std_logic; can_tx : out std_logic; can_rx : in std_logic;
     cl_clk, cl_fval, cl_lval, cl_dval : in std_logic; cl_data : in std_logic_vector(23 downto 0);
@@ -59,6 +61,8 @@ begin
   aclk <= ps_aclk;
   ps_scl_o <= scl_o; ps_scl_tn <= scl_tn; ps_sda_o <= sda_o; ps_sda_tn <= sda_tn;
   scl_i <= ps_scl_i; sda_i <= ps_sda_i;
+  ps_gpio_o <= (63 downto 2 => '0') & gpio_o; ps_gpio_tn <= (63 downto 2 => '0') & gpio_tn;
+  gpio_i <= ps_gpio_i(1 downto 0);
   ps_can_tx <= can_tx_ps; can_rx_ps <= ps_can_rx;
 
   -- the board: pull-up resistors and a device on the I2C pads

@@ -71,19 +71,20 @@ int cdns_i2c_recover(cdns_i2c_dev *d) {
         d->recovery_failures++;
         return -1;
     }
+    void *pc = d->pin_ctx ? d->pin_ctx : d->ctx;
     d->recoveries++;
     const uint32_t half_us = d->scl_hz ? 500000u / d->scl_hz + 1 : 5;
-    for (int i = 0; i < 9 && !d->sda(d->ctx); i++) { /* a device holding SDA finishes its byte */
-        d->scl(d->ctx, 0), d->delay_us(d->ctx, half_us);
-        d->scl(d->ctx, 1), d->delay_us(d->ctx, half_us);
+    for (int i = 0; i < 9 && !d->sda(pc); i++) { /* a device holding SDA finishes its byte */
+        d->scl(pc, 0), d->delay_us(pc, half_us);
+        d->scl(pc, 1), d->delay_us(pc, half_us);
     }
-    if (d->set_sda && d->sda(d->ctx)) { /* a stop: SDA rises while SCL is high */
-        d->scl(d->ctx, 0), d->delay_us(d->ctx, half_us);
-        d->set_sda(d->ctx, 0), d->delay_us(d->ctx, half_us);
-        d->scl(d->ctx, 1), d->delay_us(d->ctx, half_us);
-        d->set_sda(d->ctx, 1), d->delay_us(d->ctx, half_us);
+    if (d->set_sda && d->sda(pc)) { /* a stop: SDA rises while SCL is high */
+        d->scl(pc, 0), d->delay_us(pc, half_us);
+        d->set_sda(pc, 0), d->delay_us(pc, half_us);
+        d->scl(pc, 1), d->delay_us(pc, half_us);
+        d->set_sda(pc, 1), d->delay_us(pc, half_us);
     }
-    if (d->sda(d->ctx)) return 0;
+    if (d->sda(pc)) return 0;
     d->recovery_failures++;
     return -1;
 }

@@ -36,12 +36,13 @@ typedef struct {
     void (*wr)(void *ctx, uint32_t off, uint32_t v);
     uint64_t (*now_us)(void *ctx);
     /* bus recovery (NULL: none wired): release (1) or pull (0) SCL, read SDA, wait; set_sda (may be
-     * NULL: no stop condition after the clocks) releases or pulls SDA */
+     * NULL: no stop condition after the clocks) releases or pulls SDA; called with pin_ctx */
     void (*scl)(void *ctx, int level);
     int (*sda)(void *ctx);
     void (*set_sda)(void *ctx, int level);
     void (*delay_us)(void *ctx, uint32_t us);
     void *ctx;
+    void *pin_ctx;            /* the recovery operations' context (ZedBoard: zynq_gpio_pins); NULL: ctx */
     uint32_t ref_hz;          /* the controller's clock (CPU_1x) */
     /* set by cdns_i2c_init */
     uint32_t scl_hz;          /* the SCL rate the divisors give */

@@ -20,6 +20,7 @@
 #define ZYNQ_UART1 0xE0001000u
 #define ZYNQ_CAN0 0xE0008000u
 #define ZYNQ_I2C0 0xE0004000u
+#define ZYNQ_GPIO 0xE000A000u
 #define ZYNQ_PL_BLOB 0x43C00000u /* M_AXI_GP0, bt_zed_top's BASE_ADDR_G */
 #define ZYNQ_DEVCFG 0xF8007000u
 /* docs/hardware.md PL-1..PL-3: devcfg INT_STS (0x0C) bit 2 PCFG_DONE (Linux drivers/fpga/zynq-fpga.c,
