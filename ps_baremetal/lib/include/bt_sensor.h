@@ -113,6 +113,12 @@ double bt_sensor_frame_time(const bt_sensor *s);
 /* 16-bit registers, MSB first, the register address auto-incrementing after each value (both
  * sensors' two-wire interface): n values from reg on, one transaction. */
 int bt_sensor_write_regs(bt_sensor *s, uint8_t reg, const uint16_t *v, unsigned n);
+/* a list of single-register writes in order (a start sequence); stops at the first error */
+typedef struct {
+    uint8_t reg;
+    uint16_t v;
+} bt_sensor_reg;
+int bt_sensor_write_list(bt_sensor *s, const bt_sensor_reg *list, unsigned n);
 int bt_sensor_read_reg(bt_sensor *s, uint8_t reg, uint16_t *v);
 
 #ifdef __cplusplus

@@ -16,7 +16,7 @@ enum {
 };
 
 static int start(bt_sensor *s) {
-    static const struct { uint8_t reg; uint16_t v; } seq[] = {
+    static const bt_sensor_reg seq[] = {
         {R_RST, 1}, {R_RST, 0},                            /* reset (Linux mt9p031_reset) */
         {R_PIXEL_CLOCK, 0},                                /* pixel clock undivided */
         {R_READ_MODE_2, READ_MODE_2_ROW_BLC},              /* no mirroring, row black-level calibration */
@@ -24,11 +24,7 @@ static int start(bt_sensor *s) {
         {R_OUTPUT_CONTROL, OUTPUT_CONTROL_DEF},            /* chip enable */
         {R_RESTART, FRAME_RESTART},                        /* start a frame (Linux s_stream) */
     };
-    for (unsigned i = 0; i < sizeof seq / sizeof seq[0]; i++) {
-        const int r = bt_sensor_write_regs(s, seq[i].reg, &seq[i].v, 1);
-        if (r != BT_SENSOR_OK) return r;
-    }
-    return BT_SENSOR_OK;
+    return bt_sensor_write_list(s, seq, sizeof seq / sizeof seq[0]);
 }
 
 /* R0x01..R0x06: row start, column start, height - 1, width - 1, hblank - 1, vblank - 1; one register a

@@ -15,18 +15,14 @@ enum {
 };
 
 static int start(bt_sensor *s) {
-    static const struct { uint8_t reg; uint16_t v; } seq[] = {
+    static const bt_sensor_reg seq[] = {
         {R_RESET, 1}, {R_RESET, 0},                      /* reset the chip, stop readout (Linux power_on) */
         {R_AEC_AGC, 0},                                  /* exposure and gain as written, not automatic */
         {R_ROW_NOISE_CORR, 0},                           /* as Linux: noise correction off */
         {R_READ_MODE, READ_MODE_RESERVED},               /* no binning, no flips */
         {R_CHIP_CONTROL, CHIP_CONTROL_MASTER | CHIP_CONTROL_DOUT | CHIP_CONTROL_SEQUENTIAL},
     };
-    for (unsigned i = 0; i < sizeof seq / sizeof seq[0]; i++) {
-        const int r = bt_sensor_write_regs(s, seq[i].reg, &seq[i].v, 1);
-        if (r != BT_SENSOR_OK) return r;
-    }
-    return BT_SENSOR_OK;
+    return bt_sensor_write_list(s, seq, sizeof seq / sizeof seq[0]);
 }
 
 /* R0x01..R0x06: column start, row start, window height, width, blankings; the run of registers from

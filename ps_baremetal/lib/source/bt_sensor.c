@@ -33,6 +33,14 @@ int bt_sensor_write_regs(bt_sensor *s, uint8_t reg, const uint16_t *v, unsigned 
     return bus_result(s, s->bus->xfer(s->bus->ctx, s->addr, buf, 1 + 2 * n, NULL, 0));
 }
 
+int bt_sensor_write_list(bt_sensor *s, const bt_sensor_reg *list, unsigned n) {
+    for (unsigned i = 0; i < n; i++) {
+        const int r = bt_sensor_write_regs(s, list[i].reg, &list[i].v, 1);
+        if (r != BT_SENSOR_OK) return r;
+    }
+    return BT_SENSOR_OK;
+}
+
 int bt_sensor_read_reg(bt_sensor *s, uint8_t reg, uint16_t *v) {
     uint8_t r[2] = {0, 0};
     const int st = bus_result(s, s->bus->xfer(s->bus->ctx, s->addr, &reg, 1, r, 2));
