@@ -22,7 +22,11 @@ entity bt_zed_top is
     MAX_H_G  : positive := 1024;
     LABELS_G : positive := labels_for(MAX_W_G);  -- the worst-case bound, docs/pl/core.md
     JQ_G     : positive := join_for(MAX_W_G);  -- the worst-case bound
-    BAYER_G  : boolean := false
+    BAYER_G  : boolean := false;
+    -- 0: CameraLink base from the FMC receiver; 10 or 12: a parallel sensor (MT9V034, MT9P031) on the same
+    -- FMC pins: PIXCLK on cl_clk (LA00_CC_P, clock capable), FRAME_VALID/LINE_VALID on cl_fval/cl_lval,
+    -- D on cl_data's low bits (docs/camera.md "Wiring")
+    PARALLEL_W_G : natural := 0
   );
   port (
     -- processing system pins
@@ -168,7 +172,7 @@ begin
 
   u_pl : entity work.bt_zed_pl
     generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_G => JQ_G, FIFO_G => 64,
-                 BAYER_G => BAYER_G, BASE_ADDR_G => 16#43C00000#)
+                 BAYER_G => BAYER_G, PARALLEL_W_G => PARALLEL_W_G, BASE_ADDR_G => 16#43C00000#)
     port map (Clk => clk, Rst_n => aresetn, s_axi_awid => awid, s_axi_awaddr => awaddr,
               s_axi_awlen => "0000" & awlen,
               s_axi_awsize => '0' & awsize, s_axi_awburst => awburst, s_axi_awprot => awprot,

@@ -18,7 +18,8 @@ entity bt_zed_top_open is
     MAX_H_G  : positive := 1024;
     LABELS_G : positive := labels_for(MAX_W_G);
     JQ_G     : positive := join_for(MAX_W_G);
-    BAYER_G  : boolean := false
+    BAYER_G  : boolean := false;
+    PARALLEL_W_G : natural := 0  -- bt_zed_pl: 0 CameraLink on the FMC, 10/12 a parallel sensor on its pins
   );
   port (
     cl_clk  : in  std_logic;
@@ -37,7 +38,8 @@ end entity;
 architecture rtl of bt_zed_top_open is
 begin
   u_top : entity work.bt_zed_top
-    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_G => JQ_G, BAYER_G => BAYER_G)
+    generic map (MAX_W_G => MAX_W_G, MAX_H_G => MAX_H_G, LABELS_G => LABELS_G, JQ_G => JQ_G, BAYER_G => BAYER_G,
+                 PARALLEL_W_G => PARALLEL_W_G)
     port map (DDR_Addr => open, DDR_BankAddr => open, DDR_CAS_n => open, DDR_CKE => open, DDR_Clk => open,
               DDR_Clk_n => open, DDR_CS_n => open, DDR_DM => open, DDR_DQ => open, DDR_DQS => open,
               DDR_DQS_n => open, DDR_DRSTB => open, DDR_ODT => open, DDR_RAS_n => open, DDR_VRN => open,
