@@ -123,6 +123,19 @@ def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
     assert "pose error" in page and 'src="trajectories.png"' in page
 
 
+def test_demo_with_the_sensor_camera(tmp_path):
+    """--sensor-camera: the register-level MT9V034 on the firmware's I2C bus (docs/camera.md); the summary
+    shows the sensor's f_ROI for its 98 x 98 windows ((98 + 4) x 690 + 4 clocks at 26.66 MHz: 378.8 Hz)."""
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--sensor-camera", "--speed", "0.02",
+                          "--frames", "9", "--no-plots", "--out", str(tmp_path)], check=False, capture_output=True,
+                         text=True)
+    assert res.returncode == 0, res.stderr
+    out = res.stdout
+    f_roi = float(out.split("f_ROI")[1].split()[0])
+    assert abs(f_roi - 378.8) < 4, out
+    assert "lost updates         0 (counter gaps)" in out
+
+
 
 
 @pytest.mark.parametrize("cmd", [["stress", "--width", "126", "--height", "32", "--engine", "ghdl"],

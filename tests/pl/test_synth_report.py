@@ -39,24 +39,49 @@ def driver(cells: dict, bit: int) -> tuple[str, dict] | None:
     return None
 
 
+def net_value(cells: dict, bit, env: dict) -> int:
+    """The value of a net of the mapped netlist for given values of some driving nets (env): INV and LUTn
+    cells evaluated from their INIT (bit i of INIT is the output for the inputs I0..In-1 = binary i)."""
+    if bit in env:
+        return env[bit]
+    if bit in ("0", "1"):
+        return int(bit)
+    found = driver(cells, bit)
+    assert found is not None, f"net {bit} has no driver (and no value)"
+    _, c = found
+    if c["type"] == "INV":
+        return 1 - net_value(cells, c["connections"]["I"][0], env)
+    assert c["type"].startswith("LUT"), f"a {c['type']} on the path"
+    n = int(c["type"][3:])
+    index = sum(net_value(cells, c["connections"][f"I{i}"][0], env) << i for i in range(n))
+    return int(str(c["parameters"]["INIT"]), 2) >> index & 1
+
+
 def check_i2c_tristate_polarity(netlist: dict) -> None:
-    """In what Yosys mapped for the XC7Z020: each I2C pad's IOBUF takes T from an inverter of the PS7's
-    EMIOI2C0xxxTN output (active low, like Xilinx's processing_system7 wrapper inverts it), not the TN
-    output itself, which would drive the pad low whenever the controller releases the line."""
+    """In what Yosys mapped for the XC7Z020: each I2C pad's IOBUF.T is the inverse of the PS7's EMIOI2C0xxxTN
+    output (active low, as Xilinx's processing_system7 wrapper inverts it), not TN itself, which would drive
+    the pad low whenever the controller releases the line; and the bus-recovery pin beside it (EMIO GPIO 0
+    for SCL, 1 for SDA, docs/camera.md) pulls the pad (T = 0) only when enabled as an output driving 0.
+    Checked by evaluating the logic between the PS7 and the IOBUF for every case."""
     top = netlist["modules"]["bt_zed_top_open"]
     cells = top["cells"]
     ps7 = next(c for c in cells.values() if c["type"] == "PS7")["connections"]
-    for pad, tn in (("i2c_scl", "EMIOI2C0SCLTN"), ("i2c_sda", "EMIOI2C0SDATN")):
+    for pad, tn, g in (("i2c_scl", "EMIOI2C0SCLTN", 0), ("i2c_sda", "EMIOI2C0SDATN", 1)):
         pad_bit = top["ports"][pad]["bits"][0]
         iobuf = next(c for c in cells.values() if c["type"] == "IOBUF" and c["connections"]["IO"] == [pad_bit])
         t_bit = iobuf["connections"]["T"][0]
         assert t_bit != ps7[tn][0], f"{pad}: IOBUF.T is the PS7's active-low {tn} itself"
-        _, inv = driver(cells, t_bit)
-        if inv["type"] == "INV":
-            assert inv["connections"]["I"] == ps7[tn], pad
-        else:  # a LUT1 that inverts
-            assert inv["type"] == "LUT1" and int(str(inv["parameters"]["INIT"]), 2) == 0b01, (pad, inv)
-            assert inv["connections"]["I0"] == ps7[tn], pad
+        gpio_tn, gpio_o = ps7.get("EMIOGPIOTN", []), ps7.get("EMIOGPIOO", [])
+        for tn_v in (0, 1):
+            for o_v in (0, 1):  # GPIO outputs disabled: whatever they hold, T = not TN
+                env = {ps7[tn][0]: tn_v, **{b: 0 for b in gpio_tn}, **{b: o_v for b in gpio_o}}
+                assert net_value(cells, t_bit, env) == 1 - tn_v, (pad, tn_v, o_v)
+        if gpio_tn:
+            env = {ps7[tn][0]: 0, **{b: 0 for b in gpio_tn}, **{b: 1 for b in gpio_o}}
+            env[gpio_tn[g]], env[gpio_o[g]] = 1, 0
+            assert net_value(cells, t_bit, env) == 0, f"{pad}: EMIO GPIO {g} driving 0 does not pull it"
+            env[gpio_o[g]] = 1
+            assert net_value(cells, t_bit, env) == 1, f"{pad}: EMIO GPIO {g} driving 1 pulls it (not open drain)"
 
 
 def test_the_i2c_check_sees_a_direct_connection():

@@ -48,7 +48,7 @@ def test_zed_pl_serves_the_ps7_axi3_port(tmp_path):
     _run(tmp_path, 11.765, PS7_TESTS, len(PS7_TESTS))
 
 
-@pytest.mark.parametrize("width,pix_ns", [(10, 37.509), (12, 10.417)], ids=["mt9v034-d10-26.66mhz", "mt9p031-d12-96mhz"])
-def test_zed_pl_takes_a_parallel_sensor(tmp_path, width, pix_ns):
-    """The parallel sensor input (bt_parallel_in, PARALLEL_W_G) against the golden model (docs/camera.md)."""
-    _run(tmp_path, pix_ns, ["parallel_sensor_frames_match_the_golden_model"], 1, parallel_w=width)
+def test_zed_pl_takes_a_parallel_sensor(tmp_path):
+    """The parallel sensor input (bt_parallel_in, PARALLEL_W_G) against the golden model (docs/camera.md):
+    the MT9V034 (D[9:0], 26.66 MHz); the 12-bit packer alone in tests/video (the same entity)."""
+    _run(tmp_path, 37.509, ["parallel_sensor_frames_match_the_golden_model"], 1, parallel_w=10)

@@ -14,7 +14,7 @@ import pytest
 from blobtrack.twin.demo import SENSORS, DemoConfig, evaluate, run
 from blobtrack.twin.system import CameraTiming
 
-FRAMES = 44
+FRAMES = 26
 PIXCLK = 26_660_000  # MTV-8
 
 

@@ -148,3 +148,52 @@ async def test_pattern_frames_match_python(dut):
                 px += [(v >> (8 * i)) & 0xFF for i in range(3) if keep >> i & 1]
         want = test_pattern(f, w, h, spots=3, size=5).image
         assert np.array_equal(np.array(px, np.uint8).reshape(h, w), want), f"frame {f}"
+
+
+@cocotb.test()
+async def parallel_pixels_become_beats(dut):
+    """bt_parallel_in (DATA_W_G from BT_PAR_W): lines of every width mod 3, pixels in the top eight bits of
+    D with noise below, LINE_VALID low for 2..4 clocks between lines: the beats carry pixels 3g..3g+2 in
+    bits 8i+7..8i, keep "111", the last of a line keep "001"/"011" with its own pixels, in order; line and
+    frame valid hold over it."""
+    width = int(os.environ["BT_PAR_W"])
+    cocotb.start_soon(Clock(dut.Clk, 10, unit="ns").start())
+    dut.In_Fv.value = dut.In_Lv.value = 0
+    dut.In_Data.value = 0
+    dut.Rst.value = 1
+    await ClockCycles(dut.Clk, 3)
+    dut.Rst.value = 0
+    rng = random.Random(width)
+    lines = [[rng.randrange(256) for _ in range(n)] for n in (7, 8, 9, 1, 2, 3, 30)]
+    want = []
+    for px in lines:
+        for g in range(0, len(px), 3):
+            part = px[g:g + 3]
+            want.append((sum(v << 8 * i for i, v in enumerate(part)), (1 << len(part)) - 1))
+    got, fv_seen_low_in_line = [], False
+
+    async def collect():
+        nonlocal fv_seen_low_in_line
+        while True:
+            await RisingEdge(dut.Clk)
+            if int(dut.Out_Dv.value):
+                got.append((int(dut.Out_Data.value), int(dut.Out_Keep.value)))
+                if not (int(dut.Out_Lv.value) and int(dut.Out_Fv.value)):
+                    fv_seen_low_in_line = True
+    cocotb.start_soon(collect())
+    dut.In_Fv.value = 1
+    await RisingEdge(dut.Clk)
+    for k, px in enumerate(lines):
+        dut.In_Lv.value = 1
+        for v in px:
+            dut.In_Data.value = v << (width - 8) | rng.randrange(1 << (width - 8))
+            await RisingEdge(dut.Clk)
+        dut.In_Lv.value = 0
+        last = k == len(lines) - 1
+        if last:
+            dut.In_Fv.value = 0  # FRAME_VALID falls with the last LINE_VALID: the partial beat keeps it
+        for _ in range(2 + k % 3):
+            await RisingEdge(dut.Clk)
+    await ClockCycles(dut.Clk, 4)
+    assert got == want, (got[:6], want[:6])
+    assert not fv_seen_low_in_line

@@ -36,3 +36,9 @@ def test_test_pattern_matches_python(tmp_path):
     run(tmp_path, "bt_test_pattern", [ROOT / "pl/rtl/video/bt_test_pattern.vhd"],
         {"WIDTH_G": 40, "HEIGHT_G": 30, "SPOTS_G": 3, "SIZE_G": 5, "FRAME_GAP_G": 10},
         {"BT_PATTERN": "1", "BT_W": "40", "BT_H": "30"}, "test_pattern_frames_match_python")
+
+
+@pytest.mark.parametrize("width", [10, 12], ids=["mt9v034-d10", "mt9p031-d12"])
+def test_parallel_sensor_pixels_become_beats(tmp_path, width):
+    run(tmp_path, "bt_parallel_in", [ROOT / "pl/rtl/video/bt_parallel_in.vhd"], {"DATA_W_G": width},
+        {"BT_PAR_W": str(width)}, "parallel_pixels_become_beats")
