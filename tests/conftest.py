@@ -34,3 +34,17 @@ def assert_same_regions(got, want, context: str = "") -> None:
 @pytest.fixture
 def rng():
     return np.random.default_rng(12345)
+
+
+# The longest tests first (measured, docs/measurements.md): with two xdist workers a long test that
+# starts last is the run's tail while the other worker idles; started first, it overlaps the rest.
+LONG_FIRST = (
+    "tests/pl/test_synth_report.py::test_synth_smoke_report_is_complete",
+    "tests/rtl/test_core_corpora.py::test_salt_pepper_1023x1024",
+    "tests/rtl/test_core_corpora.py::test_random_objects_1023x1024",
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {name: i for i, name in enumerate(LONG_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid, len(rank)))  # stable: the rest keeps its order
