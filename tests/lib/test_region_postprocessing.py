@@ -162,11 +162,15 @@ def test_the_bounding_box_check_does_not_wrap(count, lo, hi, s):
     r = dict(raw, count=count, min_x=lo, max_x=hi, sum_x=s)
     consistent = count * lo <= s <= count * hi
     y_ok = r["count"] * r["min_y"] <= r["sum_y"] <= r["count"] * r["max_y"]
+    # the other fields are a two-pixel region's: a changed count or sum_x can make the variance negative
+    # (n sum_xx < sum_x^2), which derive rightly calls inconsistent too (exactly here, or within rounding)
+    central = count * r["sum_xx"] - s * s
+    var_doubtful = count > 1 and central <= 1e-9 * max(count * r["sum_xx"], s * s)
     if consistent and y_ok:
         try:
             clib.derive(r)
         except ValueError as exc:
-            assert "inconsistent" not in str(exc) or not y_ok
+            assert "inconsistent" not in str(exc) or var_doubtful, (count, lo, hi, s)
     else:
         with pytest.raises(ValueError, match="inconsistent"):
             clib.derive(r)
