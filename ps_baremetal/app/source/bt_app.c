@@ -255,13 +255,13 @@ static uint32_t record(bt_app *a) {
     bt_console_frame(&a->con, frame, flags, w[BT_REGS_RECORD_REGIONS_WORD], latency);
     /* a flagged frame (overflow, truncated, too large, malformed, merged) or one whose regions the FIFO
      * dropped may have wrong or missing regions: it is reported, not tracked */
+    const bt_app_window *used =
+        a->has_sensor ? sensor_window_of(a, frame) : window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
     if (flags || w[BT_REGS_RECORD_FIFO_DROPPED_WORD]) {
         a->cnt.frames_untracked++;
-    } else if (a->has_sensor && !sensor_window_of(a, frame)) {
+    } else if (!used) {
         a->cnt.frames_untracked++; /* which window the sensor read cannot be told */
     } else {
-        const bt_app_window *used =
-            a->has_sensor ? sensor_window_of(a, frame) : window_of(a, w[BT_REGS_RECORD_CYCLE_START_WORD]);
         const double ox = used->readout ? used->sx0 : 0.0, oy = used->readout ? used->sy0 : 0.0;
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
         for (int i = 0; i < a->n_pts; i++) /* sensor coordinates, then distortion corrected */
