@@ -228,3 +228,27 @@ def test_a_window_asked_for_before_the_last_initialisation_is_stale():
     assert lib.bt_track_frame(t, again, pts, 2, out) == -3 and out.n_poses == 0 and t.stale == 1
     assert t.reinits == 0  # not taken as a second initialisation
     assert lib.bt_track_frame(t, fast, pts, 2, out) == 0 and out.n_poses == 1 and not out.pose[0].status & 1
+
+
+def test_round_robin_stays_even_when_windows_are_read_a_frame_late():
+    """An image sensor reads the window asked for after frame f - 2 in frame f (it latches at a frame's
+    end, bt_sensor.h): the round robin goes on from the robot asked for last, not from the robot of the
+    frame just handled, so each robot is still read every third frame (f_ROI / c_r, no jitter) instead of
+    two frames in a row and then none for four."""
+    scene = Scene([circle(200, 200, 60, 0.003), circle(500, 250, 80, -0.002), line(100, 400, 0.1, -0.02)])
+    t, out = tracker(3), ffi.new("bt_track_out *")
+    asked = []
+    targets = []
+    for f in range(62):
+        w = ffi.new("bt_window *")
+        lib.bt_track_window(t, w)
+        asked.append(w)
+        used = asked[max(0, f - 1)]  # asked[j]: asked after frame j - 1, read in frame j + 1
+        pts = [p for p in scene.leds(f, f) if used.x0 <= p[0] <= used.x1 and used.y0 <= p[1] <= used.y1]
+        arr = ffi.new("bt_track_point[]", [{"x": x, "y": y, "size": s} for x, y, s in pts] or 1)
+        rc = lib.bt_track_frame(t, used, arr, len(pts), out)
+        targets.append(used.target if rc == 0 else None)
+        assert rc in (0, -3) and all(not out.pose[k].status & 1 for k in range(out.n_poses))
+    assert targets[:2] == [-1, None]  # the full frame, then the start's window again: stale
+    fast = targets[3:]
+    assert fast == [fast[0], (fast[0] + 1) % 3, (fast[0] + 2) % 3] * 19 + fast[:2]

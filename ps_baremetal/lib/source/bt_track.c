@@ -245,9 +245,13 @@ static void fast(bt_tracker *t, int target, const bt_window *w, const bt_track_p
     for (int i = 0; i < n; i++)
         if (!inside[i]) used[i] = 1; /* outside the window: not this frame's business */
     unpaired(o, p, used, n);
-    /* round robin to the next robot that is not lost */
+    /* round robin to the next robot that is not lost, after the one the window asked for last: with a
+     * camera that reads a window frames after it was asked for (an image sensor latches it at a frame's
+     * end, bt_sensor.h), `target` is an older robot, and counting from it would give a robot two frames
+     * in a row and then none for four (seen in the twin: 2.6 and 13.2 ms between updates instead of
+     * 7.9); without that delay the two are the same */
     for (int k = 1; k <= (int)t->cfg.robots; k++) {
-        const int c = (target + k) % (int)t->cfg.robots;
+        const int c = (t->next + k) % (int)t->cfg.robots;
         if (t->robot[c].valid && !t->robot[c].lost) {
             t->next = c;
             return;
