@@ -162,7 +162,8 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 
 
 @main.command()
-@click.option("--frames", type=click.IntRange(1), default=1500, show_default=True)
+@click.option("--frames", type=click.IntRange(1), default=600, show_default=True,
+              help="Frames to stream (a 98 x 98 MT9V034 window is 2.6 ms: 600 frames are 1.6 s of the cell).")
 @click.option("--robots", type=click.IntRange(1, 16), default=3, show_default=True)
 @click.option("--scene", type=click.Choice(["mixed", "circles", "square", "lines", "random", "crossing"]),
               default="mixed", show_default=True,
@@ -180,16 +181,16 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
 @click.option("--shot-gain", type=click.FloatRange(0, 1000), default=4.0, show_default=True,
               help="Electrons per DN for shot noise (0: no shot noise).")
 @click.option("--noise", type=click.FloatRange(0, 50), default=2.0, show_default=True, help="Read noise, DN.")
-@click.option("--hblank", type=click.IntRange(0, 100000), default=8, show_default=True, help="Line blanking, clocks.")
+@click.option("--fixed-camera", is_flag=True,
+              help="A camera whose window cannot be set (whole frames; the IP's ROI filter selects), timed by "
+                   "--hblank, --vblank, --pixel-rate. Default: the register-level image sensor (MT9V034 at 752x480, "
+                   "MT9P031 at 2592x1944) on the firmware's I2C bus, as on the board (docs/camera.md).")
+@click.option("--hblank", type=click.IntRange(0, 100000), default=8, show_default=True,
+              help="With --fixed-camera: line blanking, clocks.")
 @click.option("--vblank", type=click.IntRange(0, 10_000_000), default=200, show_default=True,
-              help="Frame blanking, clocks.")
+              help="With --fixed-camera: frame blanking, clocks.")
 @click.option("--pixel-rate", type=click.FloatRange(0.01, 3.0), default=3.0, show_default=True,
-              help="Camera pixels per 100 MHz clock (3: the IP's full rate).")
-@click.option("--no-readout-window", is_flag=True, help="Stream whole frames; the IP's ROI filter selects.")
-@click.option("--sensor-camera", is_flag=True,
-              help="The camera is the register-level sensor (MT9V034 at 752x480, MT9P031 at 2592x1944) on the "
-                   "firmware's I2C bus, as on the board: its registers set window and timing (--hblank, --vblank, "
-                   "--pixel-rate unused); real frame rates, so use a low --speed (docs/camera.md).")
+              help="With --fixed-camera: pixels per 100 MHz clock (3: the IP's full rate).")
 @click.option("--can", "can_if", type=click.Choice(["virtual", "udp_multicast"]), default="virtual", show_default=True,
               help="python-can interface of the bus (udp_multicast: other processes can listen and send commands).")
 @click.option("--channel", default=None, help="Bus channel (virtual: a name; udp_multicast: a multicast group).")
@@ -205,8 +206,8 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
               help="Only the core: moving LED spots, regions against the ground truth (no firmware).")
 @click.option("--engine", type=click.Choice(["verilator", "model"]), default="verilator", show_default=True,
               help="With --regions: the netlist or the golden model.")
-def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, noise, hblank, vblank, pixel_rate, no_readout_window,
-         sensor_camera, can_if, channel, socketcand, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
+def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, noise, fixed_camera, hblank, vblank,
+         pixel_rate, can_if, channel, socketcand, closed_loop, speed, out_dir, html, no_plots, regions, engine) -> None:
     """The whole system: robots -> camera -> synthesized IP -> firmware application -> CAN poses."""
     from blobtrack.board.links import LinkError
     from blobtrack.rtl import SimulationError
@@ -225,9 +226,7 @@ def demo(frames, robots, scene, seed, sensor, k, centre, exposure, shot_gain, no
             k = default_k(sensor)
         cfg = DemoConfig(frames=frames, robots=robots, scene=scene, seed=seed, sensor=sensor, k=k,
                          exposure_us=exposure, read_noise=noise, gain_e=shot_gain, centre=centre,
-                         camera=CameraTiming(hblank, vblank, pixel_rate, not no_readout_window,
-                                             sensor=({"752x480": "mt9v034", "2592x1944": "mt9p031"}[sensor]
-                                                     if sensor_camera else None)),
+                         camera=CameraTiming(hblank, vblank, pixel_rate) if fixed_camera else None,
                          can=can_if, channel=channel, closed_loop=closed_loop, speed=speed, socketcand=socketcand)
         sys.exit(run_twin_demo(cfg, out_dir, html=html, plots=not no_plots))
     except SimulationError as exc:

@@ -4,21 +4,18 @@
 // (AXI4-Lite wrapper, result FIFOs, interrupt lines, core): every register access of the
 // application is an AXI4-Lite transaction on the netlist, clocked together with the camera stream,
 // and the application's interrupt handler runs whenever irq_region is high between clocks.
-// The camera model: a sensor of SENSOR_W x SENSOR_H pixels with a readout window that the
-// application sets through the platform's camera_window (latched when a frame's readout starts, as
-// a sensor takes its window registers), a pixel rate (pixels a clock, at most the core's 3, sent
-// as evenly spaced beats), HBLANK clocks after each line and VBLANK clocks after each frame. A
-// frame lasts VBLANK + rows * (beats + HBLANK) clocks: a smaller window is a faster frame.
-// With --sensor mt9v034|mt9p031 the camera is the register-level sensor model of pl/sim/sensor on the
-// platform's camera I2C bus instead (docs/camera.md): the application finds it and writes its window,
-// exposure and gain through the sensor driver, each transfer taking its time at 400 kHz on the twin's
-// clock; the model's registers latch when a frame's last line has been sent (FRAME_VALID falling), and
-// the window, the pixel rate (pixel clock / 100 MHz) and the blanking of the next frame come from its
-// live registers. camera_window is then not offered.
+// The camera model. With --sensor mt9v034|mt9p031 it is the register-level sensor model of
+// pl/sim/sensor on the platform's camera I2C bus (docs/camera.md): the application finds it and writes
+// its window, exposure and gain through the sensor driver, each transfer taking its time at 400 kHz on
+// the twin's clock; the model's registers latch when a frame's last line has been sent (FRAME_VALID
+// falling), and the window, the pixel rate (pixel clock / 100 MHz) and the blanking of the next frame
+// come from its live registers. Without --sensor it is a camera whose window cannot be set (as a
+// CameraLink camera without a control channel): SENSOR_W x SENSOR_H pixels a frame at a pixel rate
+// (pixels a clock, at most the core's 3, sent as evenly spaced beats), HBLANK clocks after each line
+// and VBLANK clocks after each frame; the application's IP ROI filter selects.
 // Driven over stdin/stdout by blobtrack.twin.system, one command a line:
-//   camera SENSOR_W SENSOR_H HBLANK VBLANK RATE READOUT   the camera (READOUT 0: no readout
-//                              window, the application uses the IP's ROI filter)
-//   expose                     latch the window for the next frame: "W x0 y0 x1 y1 clock"
+//   camera SENSOR_W SENSOR_H HBLANK VBLANK RATE   the camera without --sensor
+//   expose                     the next frame's window: "W x0 y0 x1 y1 clock"
 //   frame PATH                 stream a PGM of the latched window's size, then its blanking
 //   run N                      N clocks (interrupts served)
 //   uart TEXT                  a console line into the application's UART
@@ -33,8 +30,10 @@
 // the client re-enables (its handler's register accesses clock the model), so a daemon on the
 // socket sees exactly what the built-in application sees. Unanswered for 10 s: the clock goes on
 // and "U twin: ..." says so.
+// --exact (the last argument): every clock simulated (see step()).
 // Output lines: "C id dlc data" (CAN frames the application sends), "U text" (its console
-// output), "D clocks" (the command is done).
+// output), "D clocks bus_errors skipped" (the command is done; skipped: the clocks step() advanced
+// at once).
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -50,6 +49,7 @@
 #include <vector>
 
 #include "Vbt_twin.h"
+#include "Vbt_twin___024root.h"
 extern "C" {
 #include "bt_regs.h"
 }
@@ -70,11 +70,18 @@ struct Beat {
     uint8_t latch = 0;  // the sensor model's frame end: its registers latch before this beat
 };
 
+// the camera's next beats, one a clock: runs of equal beats (a sensor's blanking is thousands)
+struct Run {
+    Beat b;
+    uint64_t n;
+};
+
 struct Twin {
     std::unique_ptr<VerilatedContext> ctx{new VerilatedContext};
     std::unique_ptr<Vbt_twin> m{new Vbt_twin(ctx.get())};
     uint64_t clocks = 0;
-    std::deque<Beat> cam;  // the camera's next beats, one a clock
+    std::deque<Run> cam;
+    uint64_t cam_beats = 0;  // beats queued in `cam`
     std::deque<uint8_t> uart_in;
     std::deque<bt_can_frame> can_in;
     std::string uart_line;
@@ -84,13 +91,17 @@ struct Twin {
     // the camera
     uint32_t sensor_w = 0, sensor_h = 0, hblank = 8, vblank = 200;
     double rate = 3.0;  // pixels a clock
-    uint32_t want[4] = {0, 0, 0, 0}, latched[4] = {0, 0, 0, 0};
+    uint32_t latched[4] = {0, 0, 0, 0};  // the window of the frame being read
     // the register-level sensor (--sensor)
     bool has_sensor = false;
     bt_sensor_model sensor{};
     uint32_t pixclk_hz = 0;
     uint64_t i2c_bits = 0;
     int latches = 0;  // frame ends queued in `cam`
+    // idle stretches skipped (see skip_idle); exact: never skip
+    bool exact = false;
+    uint64_t skipped = 0;
+    int64_t cycle_offset = 0;  // the IP's cycle counter minus `clocks` (mod 2^32), read at reset
 };
 
 Twin *T;
@@ -105,8 +116,9 @@ struct Handshake {
 void tick() {
     Vbt_twin *m = T->m.get();
     if (!T->cam.empty()) {
-        const Beat b = T->cam.front();
-        T->cam.pop_front();
+        const Beat b = T->cam.front().b;
+        if (--T->cam.front().n == 0) T->cam.pop_front();
+        T->cam_beats--;
         if (b.latch) bt_sm_frame_end(&T->sensor), T->latches--;
         m->cam_fv = b.fv, m->cam_lv = b.lv, m->cam_dv = b.dv, m->cam_data = b.data, m->cam_keep = b.keep;
     } else {
@@ -130,6 +142,78 @@ void tick() {
         std::fflush(stdout);
         std::exit(3);
     }
+}
+
+// Idle stretches at once. A small window's frame is mostly blanking (a 98 x 98 MT9V034 window: 86 % of
+// its 2.6 ms), and a netlist clocked with equal idle inputs, no bus transaction and no interrupt soon
+// stops changing, except for the IP's cycle counter and the nets that carry its value (its copies, its
+// +1, the result words it is part of). step() checks that on the whole state of the Verilated model
+// (three snapshots one clock apart): every 32-bit word either stands still or advances by one a clock
+// and holds the cycle counter's value (within a few clocks of it). Then k clocks change nothing but
+// those words, by k: step() adds k to them and to the clock, and consumes k idle beats. Anything else
+// moving (the core still finishing a row, any other counter) means no skip: the clocks are simulated.
+// --exact never skips; tests/twin compares the two runs byte for byte.
+constexpr uint64_t kSkipMin = 256;   // shorter idle stretches are simulated
+constexpr uint64_t kSkipRetry = 64;  // clocks to simulate after a snapshot found the state moving
+constexpr size_t kRootWords = sizeof(Vbt_twin___024root) / 4;
+
+uint32_t root_word(size_t i) {
+    uint32_t v;
+    std::memcpy(&v, reinterpret_cast<const char *>(T->m->rootp) + 4 * i, 4);
+    return v;
+}
+
+void set_root_word(size_t i, uint32_t v) { std::memcpy(reinterpret_cast<char *>(T->m->rootp) + 4 * i, &v, 4); }
+
+// the idle beats from the camera's queue front (an empty queue idles for ever)
+uint64_t idle_ahead() {
+    if (T->cam.empty()) return UINT64_MAX;
+    const Beat &b = T->cam.front().b;
+    return b.dv || b.latch ? 0 : T->cam.front().n;
+}
+
+void drop_beats(uint64_t k) {
+    if (T->cam.empty()) return;
+    T->cam.front().n -= k, T->cam_beats -= k;
+    if (!T->cam.front().n) T->cam.pop_front();
+}
+
+// one clock, or (in an idle stretch whose state is a fixed point but for the cycle counter) up to
+// `limit` clocks at once; returns the clocks advanced
+uint64_t step(uint64_t limit) {
+    static uint64_t retry_at = 0;
+    static std::vector<uint32_t> s0(kRootWords), s1(kRootWords);
+    static std::vector<size_t> moving;
+    Vbt_twin *m = T->m.get();
+    uint64_t avail = idle_ahead();
+    avail = avail < limit ? avail : limit;
+    if (T->exact || avail < kSkipMin || T->clocks < retry_at || m->irq_region || m->s_axi_arvalid ||
+        m->s_axi_awvalid || m->s_axi_wvalid || m->s_axi_rready || m->s_axi_bready) {
+        tick();
+        return 1;
+    }
+    for (size_t i = 0; i < kRootWords; i++) s0[i] = root_word(i);
+    tick();
+    for (size_t i = 0; i < kRootWords; i++) s1[i] = root_word(i);
+    tick();
+    moving.clear();
+    const uint32_t cyc = (uint32_t)(T->clocks + (uint64_t)T->cycle_offset);
+    bool fixed = true;
+    for (size_t i = 0; i < kRootWords && fixed; i++) {
+        const uint32_t v = root_word(i), d1 = s1[i] - s0[i], d2 = v - s1[i];
+        if (d1 == 0 && d2 == 0) continue;
+        fixed = d1 == 1 && d2 == 1 && v - cyc + 8u <= 16u;
+        moving.push_back(i);
+    }
+    const uint64_t k = avail - 2 - 2;  // two clocks simulated, two left at the stretch's end
+    if (!fixed || m->mon_hazard || m->irq_region) {
+        retry_at = T->clocks + kSkipRetry;
+        return 2;
+    }
+    for (size_t i : moving) set_root_word(i, root_word(i) + (uint32_t)k);
+    T->clocks += k, T->skipped += k;
+    drop_beats(k);
+    return 2 + k;
 }
 
 // one transaction at a time, as the Cortex-A9's GP port issues the application's accesses
@@ -200,11 +284,6 @@ size_t p_uart_write(void *, const char *text, size_t len) {
     return len;
 }
 uint64_t p_time_ns(void *) { return T->clocks * 10u; }  // the 100 MHz FCLK0
-int p_camera_window(void *, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
-    if (x0 > x1 || y0 > y1 || x1 >= T->sensor_w || y1 >= T->sensor_h) return -1;
-    T->want[0] = x0, T->want[1] = y0, T->want[2] = x1, T->want[3] = y1;
-    return 0;
-}
 
 // the camera bus: a transaction takes its bits at 400 kHz (start, address, bytes with their acknowledge,
 // a repeated start and address for a read, stop) on the twin's 100 MHz clock; the camera streams on
@@ -222,7 +301,7 @@ void p_can_status(void *, bt_can_health *h) { *h = bt_can_health{0, 0, 0, 0, 1, 
 int p_can_set_bitrate(void *, uint32_t) { return 0; }
 
 bt_platform kPlatform = {nullptr, p_ip_read, p_ip_write, p_can_send, p_can_recv, p_can_status, p_can_set_bitrate,
-                         p_uart_read, p_uart_write, p_time_ns, nullptr, p_camera_window};
+                         p_uart_read, p_uart_write, p_time_ns, nullptr, nullptr, 0};
 
 // the interrupt: served between clocks while the line is high (the handler's bus accesses clock the model)
 // --serve: the UIO device on a Unix socket
@@ -317,15 +396,15 @@ void serve() {
 }
 
 void run(uint64_t n) {
-    for (uint64_t i = 0; i < n; i++) {
-        tick();
+    for (uint64_t i = 0; i < n;) {
+        i += step(n - i);
         serve();
     }
 }
 
 // clocks inside the application (an I2C transfer): the camera goes on, no interrupt is taken
 void run_clocks(uint64_t n) {
-    for (uint64_t i = 0; i < n; i++) tick();
+    for (uint64_t i = 0; i < n;) i += step(n - i);
 }
 
 // the sensor's next frame: its live window and timing (pixel clocks to 100 MHz clocks)
@@ -337,6 +416,20 @@ void sensor_exposure() {
     T->rate = T->pixclk_hz / 100e6 > 3.0 ? 3.0 : T->pixclk_hz / 100e6;
     T->hblank = (uint32_t)(f.hblank_clocks * k + 0.5);
     T->vblank = (uint32_t)((double)(f.frame_clocks - (uint64_t)f.h * f.row_clocks) * k + 0.5);
+}
+
+void push_beat(const Beat &b, uint64_t n = 1) {
+    if (!n) return;
+    T->cam_beats += n;
+    if (!T->cam.empty()) {
+        Beat &l = T->cam.back().b;
+        if (l.fv == b.fv && l.lv == b.lv && l.dv == b.dv && l.data == b.data && l.keep == b.keep && !l.latch &&
+            !b.latch) {
+            T->cam.back().n += n;
+            return;
+        }
+    }
+    T->cam.push_back({b, n});
 }
 
 bool queue_frame(const char *path, std::string &err) {
@@ -358,28 +451,28 @@ bool queue_frame(const char *path, std::string &err) {
                      std::to_string(l[2] - l[0] + 1) + "x" + std::to_string(l[3] - l[1] + 1),
                false;
     const Beat idle_line{1, 0, 0, 0, 7}, idle_frame{0, 0, 0, 0, 7};
-    T->cam.push_back(idle_line);
+    push_beat(idle_line);
     double credit = 0;  // pixels the camera has delivered but not yet sent (the pixel rate)
     for (int y = 0; y < h; y++) {
         for (int b = 0; b < (w + 2) / 3; b++) {
-            while ((credit += T->rate) < 3.0) T->cam.push_back({1, 1, 0, 0, 7});
+            while ((credit += T->rate) < 3.0) push_beat({1, 1, 0, 0, 7});
             credit -= 3.0;
             uint32_t data = 0, keep = 0;
             for (int i = 0; i < 3; i++)
                 if (3 * b + i < w) data |= (uint32_t)px[(size_t)y * w + 3 * b + i] << (8 * i), keep |= 1u << i;
-            T->cam.push_back({1, 1, 1, data, keep});
+            push_beat({1, 1, 1, data, keep});
         }
-        for (uint32_t i = 0; i < T->hblank; i++) T->cam.push_back(idle_line);
+        push_beat(idle_line, T->hblank);
     }
     uint32_t blank = T->vblank;
     if (T->has_sensor) { // FRAME_VALID falls: the sensor latches its registers
         Beat end = idle_frame;
         end.latch = 1;
-        T->cam.push_back(end);
+        push_beat(end);
         T->latches++;
         blank = blank ? blank - 1 : 0;
     }
-    for (uint32_t i = 0; i < blank; i++) T->cam.push_back(idle_frame);
+    push_beat(idle_frame, blank);
     return true;
 }
 
@@ -387,6 +480,7 @@ bool queue_frame(const char *path, std::string &err) {
 
 int main(int argc, char **argv) {
     T = new Twin();
+    if (argc >= 2 && !std::strcmp(argv[argc - 1], "--exact")) T->exact = true, argc--;
     if (argc >= 3 && !std::strcmp(argv[argc - 2], "--sensor")) {
         const bool v034 = !std::strcmp(argv[argc - 1], "mt9v034"), p031 = !std::strcmp(argv[argc - 1], "mt9p031");
         if (!v034 && !p031) {
@@ -399,7 +493,6 @@ int main(int argc, char **argv) {
         kCameraBus.ctx = &T->sensor;
         kPlatform.camera_i2c = &kCameraBus;
         kPlatform.camera_pixclk_hz = T->pixclk_hz;
-        kPlatform.camera_window = nullptr;
         argc -= 2;
     }
     if (argc == 3 && !std::strcmp(argv[1], "--serve")) {
@@ -419,6 +512,8 @@ int main(int argc, char **argv) {
     for (int i = 0; i < 10; i++) tick();
     m->s_axi_aresetn = 1;
     for (int i = 0; i < 10; i++) tick();
+    // where the IP's cycle counter stands against the twin's clock (what step() may advance)
+    T->cycle_offset = (int64_t)axi_read(BT_REGS_CYCLE_COUNTER_ADDR) - (int64_t)T->clocks;
     bt_app_status st = BT_APP_OK;
     if (S.listen_fd < 0) {
         st = bt_app_init(&T->app, &kPlatform, 0, 0);
@@ -429,7 +524,7 @@ int main(int argc, char **argv) {
         T->app.ip_height = (size & BT_REGS_SIZE_MAX_HEIGHT_MASK) >> BT_REGS_SIZE_MAX_HEIGHT_SHIFT;
     }
     T->sensor_w = T->app.ip_width, T->sensor_h = T->app.ip_height;
-    T->want[2] = T->latched[2] = T->sensor_w - 1, T->want[3] = T->latched[3] = T->sensor_h - 1;
+    T->latched[2] = T->sensor_w - 1, T->latched[3] = T->sensor_h - 1;
     if (T->has_sensor) { // the frame the firmware configured the sensor in is not streamed: its end latches
         bt_sm_frame_end(&T->sensor);
         sensor_exposure();
@@ -447,32 +542,30 @@ int main(int argc, char **argv) {
         line[strcspn(line, "\n")] = 0;
         char path[3000];
         unsigned long long n = 0;
-        unsigned id = 0, sw = 0, sh = 0, hb = 0, vb = 0, readout = 1;
+        unsigned id = 0, sw = 0, sh = 0, hb = 0, vb = 0;
         double rate = 0;
         char hex[40] = {0};
         if (T->has_sensor && !std::strncmp(line, "camera ", 7)) {
             std::printf("U twin: the camera is the sensor model (--sensor): its registers set the timing\n");
-        } else if (std::sscanf(line, "camera %u %u %u %u %lf %u", &sw, &sh, &hb, &vb, &rate, &readout) == 6) {
+        } else if (std::sscanf(line, "camera %u %u %u %u %lf", &sw, &sh, &hb, &vb, &rate) == 5) {
             if (sw < 1 || sh < 1 || sw > T->app.ip_width || sh > T->app.ip_height || rate <= 0 || rate > 3) {
                 std::printf("U twin: camera %ux%u at %g pixels a clock does not fit the IP\n", sw, sh, rate);
             } else {
                 T->sensor_w = sw, T->sensor_h = sh, T->hblank = hb, T->vblank = vb, T->rate = rate;
-                T->want[0] = T->want[1] = 0, T->want[2] = sw - 1, T->want[3] = sh - 1;
-                kPlatform.camera_window = readout ? p_camera_window : nullptr;
+                T->latched[0] = T->latched[1] = 0, T->latched[2] = sw - 1, T->latched[3] = sh - 1;
             }
         } else if (!std::strcmp(line, "expose")) {
             if (T->has_sensor) sensor_exposure(); // what the sensor latched at the last frame's end
-            else std::memcpy(T->latched, T->want, sizeof T->latched);
             // the readout starts behind what is still queued (a sensor's vertical blanking)
             std::printf("W %u %u %u %u %" PRIu64 "\n", T->latched[0], T->latched[1], T->latched[2], T->latched[3],
-                        T->clocks + T->cam.size());
+                        T->clocks + T->cam_beats);
         } else if (std::sscanf(line, "frame %2999s", path) == 1) {
             std::string err;
             if (!queue_frame(path, err)) std::printf("U twin: %s\n", err.c_str());
             // a sensor streams on: the frame's readout ends (its registers latch), its vertical blanking
             // stays queued and the next frame follows it, whatever the firmware does meanwhile
             while (T->has_sensor ? T->latches > 0 : !T->cam.empty()) {
-                tick();
+                step(T->cam_beats);
                 serve();
             }
         } else if (std::sscanf(line, "run %llu", &n) == 1) {
@@ -505,7 +598,7 @@ int main(int argc, char **argv) {
         if (T->ready)
             while (bt_app_poll(&T->app)) {
             }
-        std::printf("D %" PRIu64 " %d\n", T->clocks, T->bus_errors);
+        std::printf("D %" PRIu64 " %d %" PRIu64 "\n", T->clocks, T->bus_errors, T->skipped);
         std::fflush(stdout);
     }
     m->final();

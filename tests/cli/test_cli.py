@@ -108,6 +108,8 @@ def test_rtl_run_gives_the_same_json_as_model_run(tmp_path):
 
 
 def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
+    """The camera is the register-level MT9V034 on the firmware's I2C bus (docs/camera.md); the summary
+    shows the sensor's f_ROI for its 98 x 98 windows ((98 + 4) x 690 + 4 clocks at 26.66 MHz: 378.8 Hz)."""
     res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--frames", "40", "--html",
                           "--out", str(tmp_path)], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
@@ -115,6 +117,8 @@ def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
     assert "readout window) -> netlist of bt_axi_blob over AXI4-Lite -> firmware application -> CAN (virtual)" in out
     assert "40 of 40 on CAN" in out and "3 of 3 tracked; identities stable: True" in out
     assert "lost updates         0 (counter gaps), 0 flagged lost" in out
+    f_roi = float(out.split("f_ROI")[1].split()[0])
+    assert abs(f_roi - 378.8) < 4, out
     err = float(out.split("pose error")[1].split("max")[1].split()[0])
     assert err < 0.5
     for name in ("trajectories.png", "errors.png", "intervals.png", "report.html"):
@@ -123,17 +127,17 @@ def test_demo_runs_the_whole_system_and_prints_its_summary(tmp_path):
     assert "pose error" in page and 'src="trajectories.png"' in page
 
 
-def test_demo_with_the_sensor_camera(tmp_path):
-    """--sensor-camera: the register-level MT9V034 on the firmware's I2C bus (docs/camera.md); the summary
-    shows the sensor's f_ROI for its 98 x 98 windows ((98 + 4) x 690 + 4 clocks at 26.66 MHz: 378.8 Hz)."""
-    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--sensor-camera", "--speed", "0.02",
-                          "--frames", "9", "--no-plots", "--out", str(tmp_path)], check=False, capture_output=True,
-                         text=True)
+def test_demo_with_a_camera_whose_window_cannot_be_set(tmp_path):
+    """--fixed-camera: whole frames at the core's rate (1 + 480 x (251 + 8) + 200 clocks), the IP's ROI
+    filter selects one robot's window a frame, so each of the three robots is updated every third frame."""
+    res = subprocess.run([sys.executable, "-m", "blobtrack.cli", "demo", "--fixed-camera", "--frames", "12",
+                          "--no-plots", "--out", str(tmp_path)], check=False, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     out = res.stdout
-    f_roi = float(out.split("f_ROI")[1].split()[0])
-    assert abs(f_roi - 378.8) < 4, out
+    assert "12 of 12 on CAN" in out and "3 of 3 tracked" in out and "f_ROI" not in out
     assert "lost updates         0 (counter gaps)" in out
+    robot = out.split("robot 0 updates")[1].split("\n")[0]
+    assert "interval 3735.6 us, jitter (std) 0.00 us" in robot, robot  # 3 x 124,521 clocks at 100 MHz
 
 
 

@@ -131,7 +131,9 @@ def twin_bus():
 
 
 def test_listen_and_config_on_the_twins_bus_from_other_processes(twin_bus, tmp_path):
-    can_args = ["--can", "udp_multicast", "--channel", twin_bus]
+    # the twin answers between frames, and a full 752 x 480 sensor frame (after a parameter that restarts
+    # the tracker) is about 3 s of wall time (docs/twin.md): a longer timeout than a board needs
+    can_args = ["--can", "udp_multicast", "--channel", twin_bus, "--timeout", "15"]
     rec = tmp_path / "poses.log"
     r = cli("listen", *can_args, "--count", "90", "--format", "csv", "--record", str(rec))
     assert r.returncode == 0, r.stderr
@@ -146,7 +148,7 @@ def test_listen_and_config_on_the_twins_bus_from_other_processes(twin_bus, tmp_p
     assert all(f"robot {i}: " in r.stderr and "0 lost (counter gaps)" in r.stderr for i in range(3))
     # parameters over CAN, also from python-can's environment variables instead of options
     env = {"CAN_INTERFACE": "udp_multicast", "CAN_CHANNEL": twin_bus}
-    r = cli("config", "set", "threshold", "100", env=env)
+    r = cli("config", "--timeout", "15", "set", "threshold", "100", env=env)
     assert (r.returncode, r.stdout) == (0, "threshold 100\n"), r.stderr
     assert cli("config", *can_args, "get", "threshold").stdout == "threshold 100\n"
     r = cli("config", *can_args, "set", "max_count", "4000000000")  # an integer parameter: exact

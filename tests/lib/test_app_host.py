@@ -28,7 +28,6 @@ typedef struct {
     size_t (*uart_write)(void *ctx, const char *text, size_t len);
     uint64_t (*time_ns)(void *ctx);
     uint32_t (*uart_errors)(void *ctx);
-    int (*camera_window)(void *ctx, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
     const void *camera_i2c;
     uint32_t camera_pixclk_hz;
 } bt_platform;

@@ -17,7 +17,7 @@ from blobtrack.workspace import ROOT, build_dir
 
 DBC = cantools.database.load_file(str(ROOT / "ps_baremetal/lib/proto/blobtrack.dbc"))
 W, H, FRAMES = 752, 480, 8
-TIMING = CameraTiming(readout=False)  # blobtrackd's platform has no camera window: the IP's ROI selects
+TIMING = CameraTiming()  # blobtrackd's platform has no camera window: the IP's ROI selects
 
 
 def frames():

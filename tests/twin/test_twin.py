@@ -17,7 +17,7 @@ W, H, FRAMES, PITCH_UM = 752, 480, 13, 6.0
 @pytest.fixture(scope="module")
 def run():
     robots = default_robots(W, H, 3)
-    with Twin(camera=CameraTiming(readout=False)) as twin:
+    with Twin(camera=CameraTiming()) as twin:
         boot = list(twin.console)
         for k in range(FRAMES):
             if k == FRAMES - 1:

@@ -29,12 +29,15 @@ from blobtrack.twin.system import CameraTiming, Twin, TwinSize
 
 CLOCK_HZ = 100e6  # FCLK0: the IP's clock, the twin's time base
 SENSORS = {"752x480": (752, 480, 6.0), "2592x1944": (2592, 1944, 2.2)}  # the thesis' two cameras, pitch um
+SENSOR_CHIP = {"752x480": "mt9v034", "2592x1944": "mt9p031"}  # their image sensors (docs/camera.md)
 # the fast-tracking window's half size: the firmware's default at 752x480; the thesis' 360x360 ROI on
 # the 5-Mpixel camera, whose 17 ms full frame lets a robot move far before its first fast update
 ROI_HALF = {"752x480": 48, "2592x1944": 180}
-# robot speeds on the 5-Mpixel camera: at most about 3 mm/s (the thesis' fast square), so that a
-# robot moves less than half the distance to its neighbour during a 17 ms full frame
-SPEED = {"752x480": 1.0, "2592x1944": 0.25}
+# robot speeds (speed 1), made for each sensor's frame times (docs/twin.md): on the MT9V034 a 98 x 98
+# window takes 2.6 ms and each of three robots is updated every 7.9 ms, so the square's 10 px edge takes
+# 120 ms (0.5 mm/s) and the crossing robots pass at 300 px/s; on the 5-Mpixel camera a robot moves less
+# than half the distance to its neighbour during the MT9P031's 70 ms full frame
+SPEED = {"752x480": 0.1, "2592x1944": 0.06}
 
 
 def default_k(sensor: str) -> float:
@@ -45,7 +48,7 @@ def default_k(sensor: str) -> float:
 
 @dataclass
 class DemoConfig:
-    frames: int = 1500
+    frames: int = 600
     robots: int = 3
     scene: str = "mixed"
     seed: int = 0
@@ -55,7 +58,7 @@ class DemoConfig:
     read_noise: float = 2.0
     gain_e: float = 4.0             # electrons per DN (shot noise); 0: none
     centre: tuple[float, float] | None = None  # centre of distortion (default: the sensor's centre)
-    camera: CameraTiming = field(default_factory=CameraTiming)
+    camera: CameraTiming | None = None  # default: the sensor's register-level model (SENSOR_CHIP)
     can: str = "virtual"
     channel: str | None = None
     closed_loop: bool = False
@@ -64,6 +67,12 @@ class DemoConfig:
     can_commands: list[tuple[int, int, bytes]] = field(default_factory=list)  # (frame, id, data) from another node
     keep_images: bool = False       # keep every streamed window (tests compare engines on them)
     socketcand: int | None = None   # serve the bus to socketcand clients on 127.0.0.1:PORT (0: any port)
+    exact: bool = False             # the twin simulates every clock (default: idle stretches at once)
+
+
+    def __post_init__(self) -> None:
+        if self.camera is None:
+            self.camera = CameraTiming(sensor=SENSOR_CHIP[self.sensor])
 
 
 def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
@@ -136,6 +145,7 @@ class DemoResult:
     images: list = field(default_factory=list)
     replies: list[tuple[int, dict]] = field(default_factory=list)  # (frame, REPLY) the command node received
     console: list[str] = field(default_factory=list)  # the firmware's console output
+    skipped: int = 0                # of `clocks`, those the twin advanced at once (idle stretches)
 
 
 class HostNode:
@@ -210,7 +220,7 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     own: collections.Counter = collections.Counter()
     echo = own if cfg.can != "virtual" else None  # only udp_multicast echoes a node's frames
     try:
-        with Twin(TwinSize(w, h), cfg.camera) as twin:
+        with Twin(TwinSize(w, h), cfg.camera, exact=cfg.exact) as twin:
             build_s = time.perf_counter() - t0
             _configure(twin, cfg, scene, pitch)
             twin.can.clear()
@@ -261,7 +271,7 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                         replies.append((k, host.db.decode_message(ID_REPLY, bytes(m.data))))
                 if progress and k < cfg.frames:
                     progress(1)
-            clocks, bus_errors, console = twin.clocks, twin.bus_errors, list(twin.console)
+            clocks, bus_errors, console, skipped = twin.clocks, twin.bus_errors, list(twin.console), twin.skipped
     finally:
         tracker_bus.shutdown()
         host_bus.shutdown()
@@ -272,7 +282,7 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
     wall = time.perf_counter() - t0 - build_s
     truth = _identities(host.poses, frames, scene, pitch)
     return DemoResult(cfg, scene, frames, host.status, host.poses, truth, clocks, wall, build_s, bus_errors,
-                      loop_err, images, replies, console)
+                      loop_err, images, replies, console, skipped)
 
 
 def _deliver(twin: Twin, bus, own: collections.Counter) -> int:
@@ -408,7 +418,8 @@ def summary(res: DemoResult, ev: dict, isr: dict | None) -> list[tuple[str, str]
         row("closed loop", f"eq. 5.10 (K_P 1, K_I 0.05): trajectory error mean {px(statistics.fmean(e))}, ",
             f"max {px(max(e))}; after 10 ms max {px(max(settled or [0]))}")
     row("simulation", f"{res.clocks} clocks ({res.clocks / CLOCK_HZ * 1e3:.2f} ms simulated) in ",
-        f"{res.wall_s:.1f} s ({res.clocks / max(res.wall_s, 1e-9) / 1e6:.2f} M clocks/s); bus errors {res.bus_errors}")
+        f"{res.wall_s:.1f} s ({res.clocks / max(res.wall_s, 1e-9) / 1e6:.2f} M clocks/s, ",
+        f"{100 * res.skipped / max(res.clocks, 1):.0f} % of them idle and advanced at once); bus errors {res.bus_errors}")
     return rows
 
 

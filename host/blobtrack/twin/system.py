@@ -76,15 +76,14 @@ def build(size: TwinSize = TwinSize()) -> Path:
 
 @dataclass(frozen=True)
 class CameraTiming:
-    """The twin's camera (bt_twin.cpp): blanking in clocks of the 100 MHz core clock, the pixel rate
-    in pixels a clock (3: the core's full rate), and whether the application may set a readout
-    window (False: every frame is the whole sensor and the IP's ROI filter selects)."""
+    """The twin's camera (bt_twin.cpp). sensor "mt9v034" or "mt9p031": the register-level sensor model
+    on the firmware's camera I2C bus (docs/camera.md), whose registers set the readout window and the
+    timing; the other fields are then unused. None: a camera whose window cannot be set (every frame is
+    the whole sensor and the IP's ROI filter selects), with blanking in clocks of the 100 MHz core clock
+    and the pixel rate in pixels a clock (3: the core's full rate)."""
     hblank: int = 8
     vblank: int = 200
     rate: float = 3.0
-    readout: bool = True
-    # "mt9v034" or "mt9p031": the camera is the register-level sensor model on the firmware's camera I2C bus
-    # (docs/camera.md); its registers then set the window and the timing, and the fields above are unused
     sensor: str | None = None
 
     def frame_clocks(self, width: int, height: int) -> int:
@@ -124,18 +123,20 @@ class Twin:
     clocks: int = 0
     bus_errors: int = 0
     serve: Path | None = None   # run no application: be the UIO device of a client on this Unix socket
+    exact: bool = False         # simulate every clock (default: idle stretches at once, bt_twin.cpp step())
+    skipped: int = 0            # clocks advanced at once so far
 
     def __post_init__(self) -> None:
         build_dir().mkdir(parents=True, exist_ok=True)
         self._dir = tempfile.TemporaryDirectory(dir=build_dir())
         args = [str(build(self.size))] + (["--serve", str(self.serve)] if self.serve else []) + \
-            (["--sensor", self.camera.sensor] if self.camera.sensor else [])
+            (["--sensor", self.camera.sensor] if self.camera.sensor else []) + (["--exact"] if self.exact else [])
         self._proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
         self._window: list[str] = []
         self._collect()
         c = self.camera
         if not c.sensor:
-            self._cmd(f"camera {self.size.width} {self.size.height} {c.hblank} {c.vblank} {c.rate!r} {int(c.readout)}")
+            self._cmd(f"camera {self.size.width} {self.size.height} {c.hblank} {c.vblank} {c.rate!r}")
 
     def _collect(self) -> list[str]:
         out = []
@@ -144,8 +145,8 @@ class Twin:
             if line.startswith("D "):
                 parts = line.split()
                 self.clocks = int(parts[1])
-                if len(parts) > 2:
-                    self.bus_errors = int(parts[2])
+                if len(parts) > 3:
+                    self.bus_errors, self.skipped = int(parts[2]), int(parts[3])
                 return out
             if m := re.fullmatch(r"C ([0-9A-F]{3}) ([0-8]) ([0-9A-F]*)", line):
                 self.can.append((int(m.group(1), 16), bytes.fromhex(m.group(3))))
@@ -163,7 +164,7 @@ class Twin:
         return self._collect()
 
     def expose(self) -> Exposure:
-        """Start a frame: the camera latches the window the application set last."""
+        """The next frame's window (a sensor's: what it latched at the last frame's end)."""
         self._cmd("expose")
         return Exposure(*(int(v) for v in self._window))
 

@@ -66,13 +66,19 @@ def write_replay(path: Path, images: list[np.ndarray], cfg: Config, period_us: i
     return per_frame
 
 
-def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int, *, readout: bool = False,
-                   settings: dict | None = None, windows: list | None = None) -> list[dict]:
+def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int, *,
+                   settings: dict | None = None, windows: list | None = None,
+                   sensor_origins: list[tuple[int, int]] | None = None) -> list[dict]:
     """What the application must send: the same C library (built for the host) on the same regions
     with the application's defaults (bt_config_defaults, the image size of the replay) changed by
-    `settings` (robots, pixel_pitch, distortion_k, distortion_c, led_spacing). readout: each frame's
-    regions are in the coordinates of the window the tracker asked for (a camera readout window);
-    the windows are appended to `windows` when given."""
+    `settings` (robots, pixel_pitch, distortion_k, distortion_c, led_spacing). Without
+    sensor_origins every frame is the whole image (the IP's ROI filter selects the tracker's window).
+    sensor_origins: the frames come from an image sensor's readout windows, frame f's regions are in
+    the coordinates of its window, whose origin on the sensor is sensor_origins[f] (the sensor aligns
+    it); the sensor latches a window at a frame's end, so frame f was read with the window the
+    tracker asked for after frame f - 2 (bt_app.c sensor_window_of; frames 0 and 1: the start's).
+    The windows the tracker asked for (where they lie on the sensor: moved by the lens, unaligned) are
+    appended to `windows` when given, one a frame: the one that frame was read with."""
     ffi, lib = clib.ffi_lib()
     cfg = ffi.new("bt_config *")
     lib.bt_config_defaults(cfg)
@@ -90,12 +96,17 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
     optics = ffi.new("bt_optics *", {"cx": cx, "cy": cy, "k": k, "pitch_um": pitch})
     xu, yu = ffi.new("double *"), ffi.new("double *")
     poses, sent = [], [0] * 16
+    keys = ("x0", "y0", "x1", "y1", "target", "epoch")
+    asked: list[dict] = []  # the tracker's windows in the order asked: [0] at the start, [j] after frame j - 1
     for f, regions in enumerate(regions_per_frame):
         lib.bt_track_window(t, win)
+        asked.append({k: getattr(win, k) for k in keys})
+        if sensor_origins is not None:
+            win = ffi.new("bt_window *", asked[max(0, f - 1)])
         sx0, sy0 = _sensor_origin(lib, optics, win, width, height)
         if windows is not None:  # where the window lies on the sensor (the lens moves it)
             windows.append((sx0, sy0, sx0 + win.x1 - win.x0, sy0 + win.y1 - win.y0))
-        ox, oy = (sx0, sy0) if readout else (0, 0)
+        ox, oy = sensor_origins[f] if sensor_origins is not None else (0, 0)
         pts = []
         for r in regions[:64]:
             d = clib.derive(r)

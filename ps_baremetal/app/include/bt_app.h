@@ -35,9 +35,9 @@ typedef struct {
     uint32_t write_cycle;     /* the IP's cycle_counter when the window was written */
     bt_window w;              /* the tracker's window (undistorted pixels) */
     uint32_t sx0, sy0;        /* where it lies on the sensor: moved by the lens distortion (same size) */
-    uint32_t readout;         /* 1: the camera's readout window (frames of its size), 0: the IP's ROI */
-    uint32_t sensor;          /* 1: written to the image sensor: in effect from the frame after the one
-                                 during whose readout the write completed (bt_sensor.h) */
+    uint32_t sensor;          /* 1: written to the image sensor (frames of its size): in effect from the
+                                 frame after the one during whose readout the write completed
+                                 (bt_sensor.h); 0: into the IP's ROI registers (whole frames) */
 } bt_app_window;
 
 typedef struct {

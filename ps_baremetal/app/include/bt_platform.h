@@ -47,15 +47,12 @@ typedef struct {
     uint64_t (*time_ns)(void *ctx);
     /* UART receive errors (framing, parity, overrun) since start (may be NULL) */
     uint32_t (*uart_errors)(void *ctx);
-    /* the camera's readout window (inclusive sensor pixels) for the frames that start after the
-     * call (may be NULL: the camera reads the whole sensor and the IP's ROI filter selects). With a
-     * readout window the IP sees frames of the window's size, and a smaller window is a shorter
-     * frame: the fast-tracking update rate of thesis 5.1.2. Returns 0, or -1 when refused. */
-    int (*camera_window)(void *ctx, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
     /* the camera sensor's I2C bus (may be NULL). With a sensor found on it (bt_sensor_probe: MT9V034,
      * MT9P031) the application sets the sensor's readout window, exposure and gain through the
-     * sensor driver, and camera_window is not used. camera_pixclk_hz: the sensor's pixel clock on
-     * this board (0: the sensor's typical one). */
+     * sensor driver: the IP sees frames of the window's size, and a smaller window is a shorter frame
+     * (the fast-tracking update rate of thesis 5.1.2). Without one (a camera whose window cannot be
+     * set) the camera reads the whole sensor and the IP's ROI filter selects. camera_pixclk_hz: the
+     * sensor's pixel clock on this board (0: the sensor's typical one). */
     const bt_i2c_bus *camera_i2c;
     uint32_t camera_pixclk_hz;
 } bt_platform;

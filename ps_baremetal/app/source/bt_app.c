@@ -39,7 +39,7 @@ static void tracker_config(bt_app *a) {
     (void)bt_track_init(&a->trk, &tc); /* every value was range-checked by bt_config */
 }
 
-/* the window the tracker wants next: into the camera's readout window when the platform has one
+/* the window the tracker wants next: into the image sensor's readout window when there is one
  * (the IP then sees frames of the window's size and filters nothing), else into the IP's ROI
  * registers; remembered with the time it was written */
 /* the sensor's start of a window of the tracker: its centre moved by the lens (bt_optics_distort),
@@ -93,7 +93,7 @@ static void write_window(bt_app *a) {
         sx0 = shifted(xd, wl, a->ip_width);
         sy0 = shifted(yd, hl, a->ip_height);
     }
-    uint32_t readout = 0, sensor = 0;
+    uint32_t sensor = 0;
     if (a->has_sensor) {
         /* the sensor reads the aligned window that covers it (bt_sensor_set_window) */
         const bt_sensor_window want = {sx0, sy0, wl, hl};
@@ -105,18 +105,12 @@ static void write_window(bt_app *a) {
             return;
         }
         sx0 = got.x0, sy0 = got.y0, wl = got.w, hl = got.h;
-        readout = sensor = 1;
-    } else if (a->plat->camera_window &&
-               a->plat->camera_window(a->plat->ctx, sx0, sy0, sx0 + wl - 1, sy0 + hl - 1) == 0) {
-        readout = 1;
+        sensor = 1;
     }
     if (sensor) { /* the sensor crops; its window changes frames later than the IP's registers would: the
                    * IP filters nothing (its frames are never larger than the image) */
         wr(a, BT_REGS_ROI_START_ADDR, 0);
         wr(a, BT_REGS_ROI_END_ADDR, (a->ip_width - 1) | (a->ip_height - 1) << 16);
-    } else if (readout) {
-        wr(a, BT_REGS_ROI_START_ADDR, 0);
-        wr(a, BT_REGS_ROI_END_ADDR, (wl - 1) | (hl - 1) << 16);
     } else {
         wr(a, BT_REGS_ROI_START_ADDR, sx0 | sy0 << 16);
         wr(a, BT_REGS_ROI_END_ADDR, (sx0 + wl - 1) | (sy0 + hl - 1) << 16);
@@ -128,7 +122,6 @@ static void write_window(bt_app *a) {
     a->win[a->n_win].write_cycle = rd(a, BT_REGS_CYCLE_COUNTER_ADDR); /* after the sensor's write completed */
     a->win[a->n_win].w = w;
     a->win[a->n_win].sx0 = sx0, a->win[a->n_win].sy0 = sy0;
-    a->win[a->n_win].readout = readout;
     a->win[a->n_win].sensor = sensor;
     a->n_win++;
 }
@@ -149,7 +142,7 @@ static const bt_app_window *sensor_window_of(const bt_app *a, uint32_t frame) {
 
 /* the window a frame that started at cycle_start was captured with */
 static const bt_app_window *window_of(const bt_app *a, uint32_t cycle_start) {
-    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1, 0}, 0, 0, 0, 0};
+    static const bt_app_window none = {0, {0, 0, UINT32_MAX, UINT32_MAX, -1, 0}, 0, 0, 0};
     const bt_app_window *w = &none;
     for (int i = 0; i < a->n_win; i++)
         if ((int32_t)(cycle_start - a->win[i].write_cycle) > 4) w = &a->win[i]; /* written before it started */
@@ -262,7 +255,7 @@ static uint32_t record(bt_app *a) {
     } else if (!used) {
         a->cnt.frames_untracked++; /* which window the sensor read cannot be told */
     } else {
-        const double ox = used->readout ? used->sx0 : 0.0, oy = used->readout ? used->sy0 : 0.0;
+        const double ox = used->sensor ? used->sx0 : 0.0, oy = used->sensor ? used->sy0 : 0.0;
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
         for (int i = 0; i < a->n_pts; i++) /* sensor coordinates, then distortion corrected */
             bt_optics_undistort(&o, a->pts[i].x + ox, a->pts[i].y + oy, &a->pts[i].x, &a->pts[i].y);

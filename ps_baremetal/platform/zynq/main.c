@@ -50,10 +50,10 @@ static size_t p_uart_write(void *ctx, const char *text, size_t len) { return (vo
 static uint64_t p_time_ns(void *ctx) { return (void)ctx, gtimer_now() * 1000000000ull / gtimer_hz; }
 static uint32_t p_uart_errors(void *ctx) { return (void)ctx, uart_errors(); }
 
-/* camera_window NULL: the sensor on the camera bus (camera_i2c, set in main) takes the readout window;
- * without one the IP's ROI filter selects the fast-tracking window */
+/* the sensor on the camera bus (camera_i2c, set in main) takes the readout window; without one the
+ * IP's ROI filter selects the fast-tracking window */
 static bt_platform zynq = {0, p_ip_read, p_ip_write, p_can_send, p_can_recv, p_can_status, p_can_set_bitrate,
-                           p_uart_read, p_uart_write, p_time_ns, p_uart_errors, NULL, NULL, 0};
+                           p_uart_read, p_uart_write, p_time_ns, p_uart_errors, NULL, 0};
 
 static void blob_isr(void *ctx) {
     isr_count++;
