@@ -4,7 +4,7 @@
 OUT    ?= ../build/linux
 INC    := -I../ps_baremetal/include -I../ps_baremetal/lib/include -I../ps_baremetal/app/include -Ilib/include
 CFLAGS := -std=c11 -Wall -Wextra -Werror -Wpedantic -O2 -g $(INC)
-SRC    := lib/source/blobuio.c daemon/blobtrackd.c ../ps_baremetal/app/source/bt_app.c \
+SRC    := lib/source/blobuio.c lib/source/bt_i2cdev.c daemon/blobtrackd.c ../ps_baremetal/app/source/bt_app.c \
           $(wildcard ../ps_baremetal/lib/source/*.c)
 HDR    := $(wildcard lib/include/*.h ../ps_baremetal/include/*.h ../ps_baremetal/lib/include/*.h ../ps_baremetal/app/include/*.h)
 

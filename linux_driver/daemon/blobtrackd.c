@@ -29,6 +29,7 @@
 
 #include "blobuio.h"
 #include "bt_app.h"
+#include "bt_i2cdev.h"
 
 enum { MAX_ITEMS_PER_IRQ = 256 };
 
@@ -206,7 +207,7 @@ static int apply_config_file(bt_app *app, const char *path) {
 
 static void usage(void) {
     puts("usage: blobtrackd [--device NAME] [--uio-root DIR | --sim SOCKET] [--can IFACE] [--udp HOST:PORT]\n"
-         "                  [--console PATH] [--config FILE]\n"
+         "                  [--console PATH] [--config FILE] [--camera-i2c DEV [--camera-pixclk HZ]]\n"
          "  --device NAME    UIO name of the IP (default blobtrack: the overlay's node name)\n"
          "  --uio-root DIR   a fake sysfs/dev tree (tests)\n"
          "  --sim SOCKET     the digital twin as the device (bt_twin --serve SOCKET: the IP's netlist)\n"
@@ -214,11 +215,17 @@ static void usage(void) {
          "  --udp HOST:PORT  also publish every CAN frame as a 13-byte UDP datagram\n"
          "  --console PATH   Unix socket for the console protocol (default /run/blobtrackd.sock)\n"
          "  --config FILE    console commands applied at start (e.g. set threshold 100)\n"
+         "  --camera-i2c DEV the image sensor's I2C bus (i2c-dev, e.g. /dev/i2c-0): the sensor (MT9V034,\n"
+         "                   MT9P031) is found there and takes the readout window, exposure and gain;\n"
+         "                   without it the IP's ROI filter selects (docs/camera.md)\n"
+         "  --camera-pixclk HZ the sensor's pixel clock on this board (default: the sensor's typical one)\n"
          "exit codes: 0 stopped by SIGTERM/SIGINT, 1 device error, 2 usage, 3 CAN/UDP/socket error, 4 bad config");
 }
 
 int main(int argc, char **argv) {
     const char *device = "blobtrack", *root = NULL, *can = NULL, *udp = NULL, *config = NULL, *sim = NULL;
+    const char *camera = NULL;
+    unsigned long pixclk = 0;
     static daemon_t d = {.can_fd = -1, .udp_fd = -1, .listen_fd = -1, .client_fd = -1,
                          .console_path = "/run/blobtrackd.sock"};
     D = &d;
@@ -239,7 +246,16 @@ int main(int argc, char **argv) {
         else if (!strcmp(a, "--udp")) udp = v;
         else if (!strcmp(a, "--console")) d.console_path = v;
         else if (!strcmp(a, "--config")) config = v;
-        else {
+        else if (!strcmp(a, "--camera-i2c")) camera = v;
+        else if (!strcmp(a, "--camera-pixclk")) {
+            char *end;
+            errno = 0;
+            pixclk = strtoul(v, &end, 10);
+            if (errno || *end || pixclk < 1000000 || pixclk > 200000000) {
+                logf_("--camera-pixclk %s: not a pixel clock in Hz (1 MHz .. 200 MHz)", v);
+                return 2;
+            }
+        } else {
             logf_("unknown option %s (see --help)", a);
             return 2;
         }
@@ -270,8 +286,15 @@ int main(int argc, char **argv) {
         logf_("console socket %s: %s", d.console_path, strerror(errno));
         return 3;
     }
+    static bt_i2cdev cam = {.fd = -1};
+    if (camera && bt_i2cdev_open(&cam, camera) != 0) {
+        logf_("camera bus %s: %s", camera, strerror(errno));
+        return 3;
+    }
     bt_platform plat = {0};
     bt_uio_platform(&d.uio, &plat);
+    plat.camera_i2c = camera ? &cam.bus : NULL;
+    plat.camera_pixclk_hz = (uint32_t)pixclk;
     plat.can_send = p_can_send;
     plat.can_recv = p_can_recv;
     plat.uart_read = p_uart_read;
@@ -320,6 +343,7 @@ int main(int argc, char **argv) {
     unlink(d.console_path);
     if (d.can_fd >= 0) close(d.can_fd);
     if (d.udp_fd >= 0) close(d.udp_fd);
+    bt_i2cdev_close(&cam);
     bt_uio_close(&d.uio);
     return 0;
 }

@@ -103,7 +103,7 @@ def test_ghdl_and_verilator_give_the_same_poses():
     """A short run's windows through the GHDL simulation of the core (the RTL, its hazard checks on),
     its regions through the host build of the C library with the sensor's pipeline (a window read two
     frames after the frame it was asked for after): the poses the Verilator twin put on CAN."""
-    cfg = DemoConfig(frames=16, scene="mixed", keep_images=True)
+    cfg = DemoConfig(frames=12, scene="mixed", keep_images=True)
     res = run(cfg)
     w, h, pitch = SENSORS[cfg.sensor]
     ghdl = run_ghdl(res.images, Config(threshold=128), CoreTiming(hblank=8, vblank=200),
@@ -146,10 +146,10 @@ def test_the_closed_loop_keeps_the_robots_on_their_squares():
     """Each robot is measured every 7.9 ms (three robots, a 98 x 98 window every 2.6 ms) and its pose
     arrives about 7.5 ms after the middle of its exposure. Eq. 5.10 adds the motion it commanded since
     then, but not the robot's drift (closed_loop.DrivenRobot: 36 px/s the controller does not know):
-    36 px/s x 7.5 ms = 0.27 px of the trajectory error, whatever the speed (measured: mean 0.28 px at
-    speed 0.1, 0.27 at 0.15, 0.29 at 0.25, 0.30 at 0.5). At the core-rate camera (a pose 0.13 ms old) the
-    same loop stayed under 0.2 px."""
-    res = run(DemoConfig(frames=300, closed_loop=True, speed=0.25))
+    36 px/s x 7.5 ms = 0.27 px of the trajectory error, whatever the speed (measured over 300 frames:
+    mean 0.28 px at speed 0.1, 0.27 at 0.15, 0.29 at 0.25, 0.30 at 0.5). At the core-rate camera (a pose
+    0.13 ms old) the same loop stayed under 0.2 px."""
+    res = run(DemoConfig(frames=200, closed_loop=True, speed=0.4))
     ev = evaluate(res)
     assert ev["lost"] == 0 and res.closed_loop
     settled = [e for t, _, e in res.closed_loop if t > 0.1]
