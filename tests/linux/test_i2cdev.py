@@ -3,6 +3,7 @@
 I2C_RDWR written from the kernel's user ABI and fault codes (tests/linux/host/fake_i2cdev.c) with the
 register-level MT9V034 behind it: the portable sensor driver finds the sensor and sets its window over it,
 as blobtrackd --camera-i2c does on the board."""
+import errno as e
 import os
 import subprocess
 from functools import cache
@@ -11,6 +12,7 @@ import pytest
 from blobtrack.board.clib import CFLAGS, shared_library
 from blobtrack.workspace import ROOT
 from cffi import FFI
+
 from tests.camera.sensors import CDEF, HDRS, MODEL, MT9V034, SRC
 
 LNX = ROOT / "linux_driver/lib"
@@ -87,7 +89,7 @@ def test_fault_codes_become_bus_statuses(dev, err, status):
     """Documentation/i2c/fault-codes.rst: ENXIO no acknowledge of the address, EAGAIN arbitration lost,
     ETIMEDOUT, EBUSY; EREMOTEIO/EIO a refused byte (adapters differ)."""
     ffi, lb, d, _ = dev
-    import errno as e
+
     lb.fake_fail_errno = getattr(e, err)
     assert d.bus.xfer(d.bus.ctx, 0x48, bytes([0x00]), 1, ffi.new("uint8_t[2]"), 2) == status
     assert d.last_errno == getattr(e, err)
