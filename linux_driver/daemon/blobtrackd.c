@@ -207,7 +207,7 @@ static int apply_config_file(bt_app *app, const char *path) {
 
 static void usage(void) {
     puts("usage: blobtrackd [--device NAME] [--uio-root DIR | --sim SOCKET] [--can IFACE] [--udp HOST:PORT]\n"
-         "                  [--console PATH] [--config FILE] [--camera-i2c DEV [--camera-pixclk HZ]]\n"
+         "                  [--console PATH] [--config FILE] [--camera-i2c DEV [--camera-extclk HZ]]\n"
          "  --device NAME    UIO name of the IP (default blobtrack: the overlay's node name)\n"
          "  --uio-root DIR   a fake sysfs/dev tree (tests)\n"
          "  --sim SOCKET     the digital twin as the device (bt_twin --serve SOCKET: the IP's netlist)\n"
@@ -218,14 +218,15 @@ static void usage(void) {
          "  --camera-i2c DEV the image sensor's I2C bus (i2c-dev, e.g. /dev/i2c-0): the sensor (MT9V034,\n"
          "                   MT9P031) is found there and takes the readout window, exposure and gain;\n"
          "                   without it the IP's ROI filter selects (docs/camera.md)\n"
-         "  --camera-pixclk HZ the sensor's pixel clock on this board (default: the sensor's typical one)\n"
+         "  --camera-extclk HZ the sensor's master clock on this board (MT9P031: its PLL makes 96 MHz from\n"
+         "                   it; default: not known, the sensor's typical pixel clock)\n"
          "exit codes: 0 stopped by SIGTERM/SIGINT, 1 device error, 2 usage, 3 CAN/UDP/socket error, 4 bad config");
 }
 
 int main(int argc, char **argv) {
     const char *device = "blobtrack", *root = NULL, *can = NULL, *udp = NULL, *config = NULL, *sim = NULL;
     const char *camera = NULL;
-    unsigned long pixclk = 0;
+    unsigned long extclk = 0;
     static daemon_t d = {.can_fd = -1, .udp_fd = -1, .listen_fd = -1, .client_fd = -1,
                          .console_path = "/run/blobtrackd.sock"};
     D = &d;
@@ -247,12 +248,12 @@ int main(int argc, char **argv) {
         else if (!strcmp(a, "--console")) d.console_path = v;
         else if (!strcmp(a, "--config")) config = v;
         else if (!strcmp(a, "--camera-i2c")) camera = v;
-        else if (!strcmp(a, "--camera-pixclk")) {
+        else if (!strcmp(a, "--camera-extclk")) {
             char *end;
             errno = 0;
-            pixclk = strtoul(v, &end, 10);
-            if (errno || *end || pixclk < 1000000 || pixclk > 200000000) {
-                logf_("--camera-pixclk %s: not a pixel clock in Hz (1 MHz .. 200 MHz)", v);
+            extclk = strtoul(v, &end, 10);
+            if (errno || *end || extclk < 1000000 || extclk > 200000000) {
+                logf_("--camera-extclk %s: not a clock in Hz (1 MHz .. 200 MHz)", v);
                 return 2;
             }
         } else {
@@ -294,7 +295,7 @@ int main(int argc, char **argv) {
     bt_platform plat = {0};
     bt_uio_platform(&d.uio, &plat);
     plat.camera_i2c = camera ? &cam.bus : NULL;
-    plat.camera_pixclk_hz = (uint32_t)pixclk;
+    plat.camera_extclk_hz = (uint32_t)extclk;
     plat.can_send = p_can_send;
     plat.can_recv = p_can_recv;
     plat.uart_read = p_uart_read;

@@ -411,6 +411,7 @@ void run_clocks(uint64_t n) {
 void sensor_exposure() {
     bt_sm_frame f;
     bt_sm_readout(&T->sensor, &f);
+    if (f.pixclk_hz) T->pixclk_hz = f.pixclk_hz;  // 0: a PLL outside its limits (counted as a violation)
     T->latched[0] = f.x0, T->latched[1] = f.y0, T->latched[2] = f.x0 + f.w - 1, T->latched[3] = f.y0 + f.h - 1;
     const double k = 100e6 / T->pixclk_hz;
     T->rate = T->pixclk_hz / 100e6 > 3.0 ? 3.0 : T->pixclk_hz / 100e6;
@@ -489,10 +490,13 @@ int main(int argc, char **argv) {
         }
         bt_sm_init(&T->sensor, v034 ? BT_SM_MT9V034 : BT_SM_MT9P031, v034 ? 0x48 : 0x5D);
         T->has_sensor = true;
+        // the master clocks: the MT9V034's SYSCLK is its pixel clock (26.66 MHz, MTV-8); the MT9P031 gets a
+        // 24 MHz EXTCLK and its driver sets the PLL up to 96 MHz (MTP-10): the model's PLL gives the rate
+        T->sensor.extclk_hz = v034 ? 26660000u : 24000000u;
         T->pixclk_hz = v034 ? 26660000u : 96000000u;
         kCameraBus.ctx = &T->sensor;
         kPlatform.camera_i2c = &kCameraBus;
-        kPlatform.camera_pixclk_hz = T->pixclk_hz;
+        kPlatform.camera_extclk_hz = T->sensor.extclk_hz;
         argc -= 2;
     }
     if (argc == 3 && !std::strcmp(argv[1], "--serve")) {

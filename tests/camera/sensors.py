@@ -29,15 +29,15 @@ typedef struct {
     uint32_t min_vblank, default_vblank; uint32_t frame_extra_clocks;
 } bt_sensor_ops;
 struct bt_sensor {
-    const bt_sensor_ops *ops; const bt_i2c_bus *bus; uint8_t addr; uint32_t pixclk_hz; int started;
+    const bt_sensor_ops *ops; const bt_i2c_bus *bus; uint8_t addr; uint32_t extclk_hz, pixclk_hz; int started;
     bt_sensor_window window; uint32_t hblank, vblank; uint32_t hblank_want, vblank_want; uint32_t exposure_us;
     uint32_t shutter_rows; uint32_t gain_milli; uint16_t win_regs[6]; int win_regs_valid; int last_i2c;
     uint32_t i2c_errors;
 };
 extern bt_sensor_ops bt_mt9v034_ops;
 extern bt_sensor_ops bt_mt9p031_ops;
-int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t pixclk_hz, uint32_t exposure_us, uint32_t gain_milli);
-int bt_sensor_open(bt_sensor *s, const bt_sensor_ops *ops, const bt_i2c_bus *bus, uint8_t addr, uint32_t pixclk_hz,
+int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t extclk_hz, uint32_t exposure_us, uint32_t gain_milli);
+int bt_sensor_open(bt_sensor *s, const bt_sensor_ops *ops, const bt_i2c_bus *bus, uint8_t addr, uint32_t extclk_hz,
                    uint32_t exposure_us, uint32_t gain_milli);
 int bt_sensor_set_window(bt_sensor *s, const bt_sensor_window *want, bt_sensor_window *got);
 int bt_sensor_set_exposure(bt_sensor *s, uint32_t exposure_us);
@@ -46,11 +46,17 @@ int bt_sensor_set_blanking(bt_sensor *s, uint32_t hblank, uint32_t vblank);
 double bt_sensor_row_time(const bt_sensor *s);
 double bt_sensor_frame_time(const bt_sensor *s);
 const char *bt_i2c_status_name(int status);
+typedef struct { uint32_t m, n, p1; uint32_t pix_hz; } bt_sensor_pll;
+int bt_mt9p031_pll(uint32_t extclk_hz, uint32_t pix_hz, bt_sensor_pll *pll);
 
+"""
+
+# the register-level sensor model (pl/sim/sensor/bt_sensor_model.h): one declaration for every test
+MODEL_CDEF = """
 typedef struct { uint32_t x0, y0, w, h; uint32_t row_clocks, frame_rows, frame_clocks, hblank_clocks;
-                 uint32_t shutter_rows, gain_milli; int streaming, auto_exposure; } bt_sm_frame;
+                 uint32_t shutter_rows, gain_milli; int streaming, auto_exposure; uint32_t pixclk_hz; } bt_sm_frame;
 typedef struct {
-    int kind; uint8_t addr; uint16_t pending[256]; uint16_t live[256]; uint32_t shutter_next, shutter_live;
+    int kind; uint8_t addr; uint32_t extclk_hz; uint16_t pending[256]; uint16_t live[256]; uint32_t shutter_next, shutter_live;
     uint32_t frames; uint32_t transactions, nacks, writes; uint32_t violations; uint8_t last_violation;
 } bt_sensor_model;
 void bt_sm_init(bt_sensor_model *m, int kind, uint8_t addr);
@@ -58,6 +64,8 @@ int bt_sm_xfer(bt_sensor_model *m, uint8_t addr, const uint8_t *w, size_t wlen, 
 void bt_sm_frame_end(bt_sensor_model *m);
 void bt_sm_readout(const bt_sensor_model *m, bt_sm_frame *f);
 """
+CDEF += MODEL_CDEF
+
 
 OK, BUS, ID, RANGE, STOPPED = 0, -1, -2, -3, -4
 I2C_OK, NACK_ADDR, NACK_DATA, ARB_LOST, TIMEOUT = 0, -1, -2, -3, -4
@@ -110,4 +118,5 @@ def readout(m) -> dict:
     f = ffi.new("bt_sm_frame *")
     l.bt_sm_readout(m, f)
     return {k: getattr(f, k) for k in ("x0", "y0", "w", "h", "row_clocks", "frame_rows", "frame_clocks",
-                                       "hblank_clocks", "shutter_rows", "gain_milli", "streaming", "auto_exposure")}
+                                       "hblank_clocks", "shutter_rows", "gain_milli", "streaming", "auto_exposure",
+                                       "pixclk_hz")}

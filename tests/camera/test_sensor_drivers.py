@@ -266,3 +266,94 @@ def test_the_model_takes_a_register_only_with_both_bytes_and_increments_the_addr
     assert l.bt_sm_xfer(m, 0x48, ptr, 1, r, 4) == 0
     assert bytes(r) == bytes([0x01, 0xE0, 0x02, 0xF0])  # R0x03 = 480, R0x04 = 752
     assert l.bt_sm_xfer(m, 0x49, ptr, 1, r, 2) == -1
+
+
+# MTP-10: the MT9P031's PLL limits (Linux mt9p031.c mt9p031_clk_setup; an even P1 as aptina-pll.c uses)
+PLL = {"ext": (6e6, 27e6), "int": (2e6, 13.5e6), "vco": (180e6, 360e6), "pix_max": 96e6, "n": (1, 64),
+       "m": (16, 255), "p1": (1, 128)}
+
+
+def pll_ok(ext: int, m: int, n: int, p1: int) -> bool:
+    return (PLL["n"][0] <= n <= PLL["n"][1] and PLL["m"][0] <= m <= PLL["m"][1] and PLL["p1"][0] <= p1 <= PLL["p1"][1]
+            and p1 % 2 == 0 and PLL["int"][0] <= ext / n <= PLL["int"][1]
+            and PLL["vco"][0] <= ext * m / n <= PLL["vco"][1] and ext * m / (n * p1) <= PLL["pix_max"])
+
+
+def pll_best(ext: int) -> float:
+    """Brute force over the limits: the fastest pixel clock up to 96 MHz."""
+    return max((ext * m / (n * p1) for n in range(1, 65) for p1 in range(2, 129, 2) for m in range(16, 256)
+                if pll_ok(ext, m, n, p1)), default=0.0)
+
+
+@pytest.mark.parametrize("ext", [6_000_000, 10_000_000, 12_000_000, 13_500_000, 20_000_000, 24_000_000,
+                                 25_000_000, 26_660_000, 27_000_000, 7_372_800, 19_200_000])
+def test_the_pll_meets_its_limits_and_is_as_fast_as_they_allow(ext):
+    ffi, l = lib()
+    p = ffi.new("bt_sensor_pll *")
+    assert l.bt_mt9p031_pll(ext, P_PIXCLK, p) == OK
+    assert pll_ok(ext, p.m, p.n, p.p1), (p.m, p.n, p.p1)
+    assert p.pix_hz == int(ext * p.m / (p.n * p.p1))
+    assert abs(p.pix_hz - pll_best(ext)) < 1, (p.pix_hz, pll_best(ext))
+
+
+@pytest.mark.parametrize("ext", [5_999_999, 27_000_001, 0])
+def test_the_pll_refuses_a_clock_outside_its_input_range(ext):
+    ffi, l = lib()
+    assert l.bt_mt9p031_pll(ext, P_PIXCLK, ffi.new("bt_sensor_pll *")) == RANGE
+
+
+def test_start_sets_up_the_pll_from_a_24_mhz_extclk_as_linux_does():
+    """MTP-10: R0x10 powered (0x0051), R0x11 = M << 8 | (N - 1), R0x12 = P1 - 1, at least 1 ms (Linux
+    usleep_range(1000, 2000)) before R0x10 = 0x0053 uses it: on the bus at the sensor's 400 kHz maximum
+    at least 400 bit times between the two writes. The model's PLL then gives 96 MHz."""
+    ffi, l = lib()
+    m = model(MT9P031, 0x5D)
+    m.extclk_hz = 24_000_000
+    bus = Bus(m)
+    s = ffi.new("bt_sensor *")
+    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9p031_ops"), bus.bus, 0x5D, 24_000_000, 2000, 1000) == OK
+    assert s.pixclk_hz == P_PIXCLK and readout(m)["pixclk_hz"] == P_PIXCLK and m.violations == 0
+    assert m.live[0x10] == 0x0053
+    cfg1, cfg2 = m.live[0x11], m.live[0x12]
+    assert pll_ok(24e6, cfg1 >> 8, (cfg1 & 0x3F) + 1, cfg2 + 1)
+    writes = [(i, d) for i, (_a, d, _r) in enumerate(bus.log) if d[:1] == b"\x10" and len(d) == 3]
+    (on, _), (use, _) = writes[0], writes[-1]
+    assert writes[0][1] == b"\x10\x00\x51" and writes[-1][1] == b"\x10\x00\x53"
+
+    def bits(wlen, rlen):  # start, address + bytes with their acknowledges, repeated start for a read, stop
+        return 1 + 9 * (1 + wlen) + (1 + 9 * (1 + rlen) if rlen else 0) + 1
+    assert sum(bits(len(d), r) for _a, d, r in bus.log[on + 1:use]) >= 400
+    # the frame time follows the PLL's clock: a 2592 x 1944 frame as at 96 MHz (MTP-8, Table 10: 14 fps)
+    assert abs(1 / l.bt_sensor_frame_time(s) - 14.0) < 0.3
+
+
+def test_an_extclk_above_the_pll_input_runs_the_sensor_at_extclk():
+    ffi, l = lib()
+    m = model(MT9P031, 0x5D)
+    m.extclk_hz = 48_000_000
+    s = ffi.new("bt_sensor *")
+    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9p031_ops"), Bus(m).bus, 0x5D, 48_000_000, 2000, 1000) == OK
+    assert s.pixclk_hz == 48_000_000 and readout(m)["pixclk_hz"] == 48_000_000 and m.live[0x10] == 0x0050
+    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9p031_ops"), Bus(m).bus, 0x5D, 100_000_000, 2000, 1000) == RANGE
+    assert l.bt_sensor_probe(s, Bus(model(MT9P031, 0x5D)).bus, 5_000_000, 2000, 1000) == RANGE
+
+
+def test_the_model_counts_a_pll_used_before_it_was_powered():
+    ffi, l = lib()
+    m = model(MT9P031, 0x5D)
+    m.extclk_hz = 24_000_000
+    for data in (bytes([0x11, 0x10, 0x01]), bytes([0x12, 0x00, 0x01]), bytes([0x10, 0x00, 0x53])):
+        assert l.bt_sm_xfer(m, 0x5D, data, len(data), ffi.NULL, 0) == 0
+    assert m.violations == 1 and m.last_violation == 0x10
+    assert readout(m)["pixclk_hz"] == 96_000_000  # 24 MHz x 16 / (2 x 2), the settings themselves are valid
+
+
+def test_the_mt9v034_runs_at_its_sysclk():
+    """MTV-8: the row time is counted in master clocks, PIXCLK follows SYSCLK."""
+    ffi, l = lib()
+    m = model(MT9V034, 0x48)
+    m.extclk_hz = 25_000_000
+    s = ffi.new("bt_sensor *")
+    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9v034_ops"), Bus(m).bus, 0x48, 25_000_000, 2000, 1000) == OK
+    assert s.pixclk_hz == 25_000_000 and readout(m)["pixclk_hz"] == 25_000_000
+    assert abs(l.bt_sensor_row_time(s) - (752 + 61) / 25e6) < 1e-12

@@ -9,11 +9,13 @@ from blobtrack.board.clib import HEADERS, SOURCES, shared_library
 from blobtrack.workspace import ROOT
 from cffi import FFI
 
+from tests.camera.sensors import MODEL_CDEF
+
 APP = ROOT / "ps_baremetal/app"
 SHIM = ROOT / "tests/lib/host/app_shim.c"
 MODEL = ROOT / "pl/sim/sensor"
 ffi = FFI()
-ffi.cdef("""
+ffi.cdef(MODEL_CDEF + """
 typedef struct { uint32_t id; uint8_t dlc; uint8_t data[8]; } bt_can_frame;
 typedef struct { uint32_t tec, rec, errors, bus_off, state, up, state_changes, init_failures, restarts; } bt_can_health;
 typedef struct {
@@ -29,7 +31,7 @@ typedef struct {
     uint64_t (*time_ns)(void *ctx);
     uint32_t (*uart_errors)(void *ctx);
     const void *camera_i2c;
-    uint32_t camera_pixclk_hz;
+    uint32_t camera_extclk_hz;
 } bt_platform;
 typedef struct {
     uint32_t frames, regions, fifo_dropped, records_lost, cam_lost, frames_flagged, frames_untracked, poses, reinits;
@@ -37,10 +39,6 @@ typedef struct {
     uint32_t can_state, can_state_changes, can_init_failures, can_restarts;
     uint32_t camera_errors;
 } bt_counters;
-typedef struct {
-    int kind; uint8_t addr; uint16_t pending[256]; uint16_t live[256]; uint32_t shutter_next, shutter_live;
-    uint32_t frames; uint32_t transactions, nacks, writes; uint32_t violations; uint8_t last_violation;
-} bt_sensor_model;
 bt_sensor_model *shim_sensor(int kind, uint8_t addr);
 bt_platform *shim_platform(void);
 int shim_init(uint32_t w, uint32_t h);

@@ -122,7 +122,7 @@ def test_blobtrackd_refuses_a_camera_bus_it_cannot_open(tmp_path):
                    check=True, capture_output=True)
     exe = str(out / "native/blobtrackd")
     h = subprocess.run([exe, "--help"], capture_output=True, text=True, check=False)
-    assert h.returncode == 0 and "--camera-i2c DEV" in h.stdout and "--camera-pixclk HZ" in h.stdout
-    r = subprocess.run([exe, "--camera-pixclk", "27MHz"], capture_output=True, text=True, check=False)
-    assert r.returncode == 2 and "--camera-pixclk 27MHz" in r.stderr
+    assert h.returncode == 0 and "--camera-i2c DEV" in h.stdout and "--camera-extclk HZ" in h.stdout
+    r = subprocess.run([exe, "--camera-extclk", "27MHz"], capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and "--camera-extclk 27MHz" in r.stderr
     assert os.path.exists(exe)

@@ -14,6 +14,7 @@ enum {
 enum {
     P_CHIP = 0x00, P_ROW = 0x01, P_COL = 0x02, P_HEIGHT = 0x03, P_WIDTH = 0x04, P_HBLANK = 0x05, P_VBLANK = 0x06,
     P_OUTPUT = 0x07, P_SHUTTER_HI = 0x08, P_SHUTTER_LO = 0x09, P_RST = 0x0D, P_GAIN = 0x35,
+    P_PLL_CONTROL = 0x10, P_PLL_CONFIG_1 = 0x11, P_PLL_CONFIG_2 = 0x12, P_PLL_PWRON = 1, P_PLL_USE = 2,
     P_ARRAY_W = 2752, P_ARRAY_H = 2004, P_HB_MIN = 450, P_VB_MIN = 9, P_ROW_MIN_HALF = 41 + 346 + 99
 };
 
@@ -27,7 +28,7 @@ static void reset_values(bt_sensor_model *m) {
     } else {
         r[P_CHIP] = 0x1801, r[P_ROW] = 54, r[P_COL] = 16, r[P_HEIGHT] = 1943, r[P_WIDTH] = 2591, r[P_HBLANK] = 0;
         r[P_VBLANK] = 25, r[P_OUTPUT] = 0x1F82, r[P_SHUTTER_HI] = 0, r[P_SHUTTER_LO] = 1943, r[0x20] = 0x0040;
-        r[P_GAIN] = 8;
+        r[P_GAIN] = 8, r[P_PLL_CONTROL] = 0x0050; /* the PLL off and bypassed (Linux MT9P031_PLL_CONTROL_DEF) */
     }
     memcpy(m->live, m->pending, sizeof m->live);
 }
@@ -82,10 +83,22 @@ static void check_live(bt_sensor_model *m) {
     }
 }
 
+/* MTP-10: the PLL's output for its registers and EXTCLK; 0 when outside the limits */
+static uint32_t p031_pll_hz(const bt_sensor_model *m) {
+    const uint64_t ext = m->extclk_hz, mul = m->pending[P_PLL_CONFIG_1] >> 8;
+    const uint64_t n = (m->pending[P_PLL_CONFIG_1] & 0x3Fu) + 1u, p1 = (m->pending[P_PLL_CONFIG_2] & 0x7Fu) + 1u;
+    if (ext < 6000000u || ext > 27000000u || mul < 16 || ext / n > 13500000u || ext < 2000000u * n) return 0;
+    const uint64_t vco = ext * mul / n, pix = ext * mul / (n * p1);
+    return vco < 180000000u || vco > 360000000u || pix > 96000000u ? 0 : (uint32_t)pix;
+}
+
 static void write_reg(bt_sensor_model *m, uint8_t reg, uint16_t v) {
     m->writes++;
     if (reg == 0x00) return; /* chip version: read-only */
     check(m, reg, v);
+    if (m->kind == BT_SM_MT9P031 && reg == P_PLL_CONTROL && (v & P_PLL_USE) &&
+        (!(m->pending[P_PLL_CONTROL] & P_PLL_PWRON) || !(v & P_PLL_PWRON) || !p031_pll_hz(m)))
+        violation(m, reg); /* used before it was powered (no time to lock), or set outside its limits */
     if ((m->kind == BT_SM_MT9V034 && reg == V_RESET) || (m->kind == BT_SM_MT9P031 && reg == P_RST)) {
         if (v & 1) {
             reset_values(m);
@@ -147,6 +160,7 @@ void bt_sm_readout(const bt_sensor_model *m, bt_sm_frame *f) {
         f->gain_milli = r[V_GAIN] * 1000u / 16u;
         f->streaming = (r[V_CHIP_CONTROL] & (1u << 7)) && !(r[V_RESET] & 1);
         f->auto_exposure = (m->pending[V_AEC_AGC] & 3u) != 0;
+        f->pixclk_hz = m->extclk_hz ? m->extclk_hz : 26660000u; /* PIXCLK follows SYSCLK (MTV-8) */
     } else {
         f->x0 = r[P_COL] >= 16 ? r[P_COL] - 16u : 0, f->y0 = r[P_ROW] >= 54 ? r[P_ROW] - 54u : 0;
         f->w = r[P_WIDTH] + 1u, f->h = r[P_HEIGHT] + 1u;
@@ -159,6 +173,11 @@ void bt_sm_readout(const bt_sensor_model *m, bt_sm_frame *f) {
         f->gain_milli = p031_gain_milli(r[P_GAIN]);
         f->streaming = (r[P_OUTPUT] & 2u) && !(r[P_RST] & 1);
         f->auto_exposure = 0;
+        /* MTP-10: with the PLL in use its output, else EXTCLK itself (0: the typical 96 MHz) */
+        if ((r[P_PLL_CONTROL] & (P_PLL_PWRON | P_PLL_USE)) == (P_PLL_PWRON | P_PLL_USE))
+            f->pixclk_hz = p031_pll_hz(m);
+        else
+            f->pixclk_hz = m->extclk_hz ? m->extclk_hz : 96000000u;
     }
     f->hblank_clocks = f->row_clocks - f->w;
 }

@@ -41,11 +41,13 @@ typedef struct {
     uint32_t gain_milli;        /* its analog gain, thousandths */
     int streaming;              /* output enabled (and not held in reset) */
     int auto_exposure;          /* automatic exposure or gain on (the tracker wants them off) */
+    uint32_t pixclk_hz;         /* the pixel clock: the master clock, or the MT9P031's PLL output */
 } bt_sm_frame;
 
 typedef struct {
     int kind;
     uint8_t addr;
+    uint32_t extclk_hz;         /* the master clock the board feeds it (0: the typical pixel clock) */
     uint16_t pending[256];      /* what the interface reads and writes */
     uint16_t live[256];         /* what the readout uses (frame-synchronous registers) */
     uint32_t shutter_next;      /* exposure latched at the last frame end, live at the next */

@@ -51,10 +51,11 @@ typedef struct {
      * MT9P031) the application sets the sensor's readout window, exposure and gain through the
      * sensor driver: the IP sees frames of the window's size, and a smaller window is a shorter frame
      * (the fast-tracking update rate of thesis 5.1.2). Without one (a camera whose window cannot be
-     * set) the camera reads the whole sensor and the IP's ROI filter selects. camera_pixclk_hz: the
-     * sensor's pixel clock on this board (0: the sensor's typical one). */
+     * set) the camera reads the whole sensor and the IP's ROI filter selects. camera_extclk_hz: the
+     * master clock the board feeds the sensor (MT9V034 SYSCLK, MT9P031 EXTCLK: bt_sensor_probe), 0
+     * when not known (the sensor is taken to run at its typical pixel clock). */
     const bt_i2c_bus *camera_i2c;
-    uint32_t camera_pixclk_hz;
+    uint32_t camera_extclk_hz;
 } bt_platform;
 
 #ifdef __cplusplus

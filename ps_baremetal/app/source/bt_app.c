@@ -182,7 +182,7 @@ bt_app_status bt_app_init(bt_app *a, const bt_platform *plat, uint32_t image_wid
     if (image_width && image_width < a->ip_width) a->ip_width = image_width;
     if (image_height && image_height < a->ip_height) a->ip_height = image_height;
     if (plat->camera_i2c) {
-        const int r = bt_sensor_probe(&a->sensor, plat->camera_i2c, plat->camera_pixclk_hz, a->cfg.exposure_us,
+        const int r = bt_sensor_probe(&a->sensor, plat->camera_i2c, plat->camera_extclk_hz, a->cfg.exposure_us,
                                       (uint32_t)(a->cfg.gain * 1000.0 + 0.5));
         a->has_sensor = r == BT_SENSOR_OK;
         if (a->has_sensor) { /* the image is the sensor's frame, as far as the IP reaches (sizes even) */

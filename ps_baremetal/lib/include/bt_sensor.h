@@ -45,7 +45,7 @@ typedef struct {
     uint8_t addrs[4];                /* 7-bit I2C addresses it can have (0 ends the list) */
     uint32_t full_w, full_h;         /* the full frame */
     uint32_t max_x0, max_y0;         /* the largest window origin the start registers take (even) */
-    uint32_t pixclk_hz;              /* the data sheets' typical pixel clock */
+    uint32_t pixclk_hz;              /* the data sheets' typical pixel clock (master clock 0: this one) */
     uint32_t gain_min_milli, gain_max_milli;
     uint32_t shutter_max_rows;
     uint32_t window_latency, exposure_latency;  /* frames, see above */
@@ -71,7 +71,8 @@ struct bt_sensor {
     const bt_sensor_ops *ops;
     const bt_i2c_bus *bus;
     uint8_t addr;
-    uint32_t pixclk_hz;
+    uint32_t extclk_hz;        /* the master clock the board gives the sensor (0: not known) */
+    uint32_t pixclk_hz;        /* the pixel clock it runs at (from extclk_hz and its PLL, if any) */
     int started;
     bt_sensor_window window;   /* the window written last (aligned) */
     uint32_t hblank, vblank;   /* pixel clocks, rows: as the data sheets count them */
@@ -90,13 +91,26 @@ extern const bt_sensor_ops bt_mt9v034_ops;
 extern const bt_sensor_ops bt_mt9p031_ops;
 
 /* Find a known sensor on the bus: every model's addresses, its chip-version register read. Starts it
- * (full window, the given exposure and gain). pixclk_hz 0: the model's typical pixel clock.
- * Returns BT_SENSOR_OK, BT_SENSOR_ID when something answered with an unknown id, else BT_SENSOR_BUS. */
-int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t pixclk_hz, uint32_t exposure_us,
+ * (full window, the given exposure and gain). extclk_hz: the master clock the board feeds the sensor
+ * (MT9V034: SYSCLK, its pixel clock; MT9P031: EXTCLK, from which its PLL makes a 96 MHz pixel clock,
+ * bt_mt9p031_pll); 0: not known, the sensor is taken to run at the model's typical pixel clock.
+ * Returns BT_SENSOR_OK, BT_SENSOR_ID when something answered with an unknown id, BT_SENSOR_RANGE for a
+ * master clock the sensor cannot take, else BT_SENSOR_BUS. */
+int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t extclk_hz, uint32_t exposure_us,
                     uint32_t gain_milli);
 /* Bind to one model at one address and start it. */
 int bt_sensor_open(bt_sensor *s, const bt_sensor_ops *ops, const bt_i2c_bus *bus, uint8_t addr,
-                   uint32_t pixclk_hz, uint32_t exposure_us, uint32_t gain_milli);
+                   uint32_t extclk_hz, uint32_t exposure_us, uint32_t gain_milli);
+
+/* The MT9P031's PLL (MTP-10): pixel clock = extclk x m / (n x p1) with 6 <= extclk <= 27 MHz,
+ * 2 <= extclk / n <= 13.5 MHz, 180 <= extclk x m / n <= 360 MHz, 16 <= m <= 255, 1 <= n <= 64,
+ * p1 even and <= 128, pixel clock <= 96 MHz. The fastest pixel clock up to pix_hz (exact when the
+ * ratio allows); BT_SENSOR_RANGE when extclk_hz is outside the PLL's input range. */
+typedef struct {
+    uint32_t m, n, p1;
+    uint32_t pix_hz;
+} bt_sensor_pll;
+int bt_mt9p031_pll(uint32_t extclk_hz, uint32_t pix_hz, bt_sensor_pll *pll);
 /* The window nearest to want that the sensor can read (aligned, at least 2 x 2, inside the frame),
  * written with the blanking it needs; *got is what was written. */
 int bt_sensor_set_window(bt_sensor *s, const bt_sensor_window *want, bt_sensor_window *got);

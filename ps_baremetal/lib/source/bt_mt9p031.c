@@ -5,17 +5,85 @@
  * gain stages), the MT9P031 data sheet (addresses, the frame a write takes effect, frame rates of its
  * Table 10), PixeLink's readout-timing note for this sensor (row time, minimum vertical blanking).
  * Image coordinates: (0, 0) is column 16, row 54, the driver's default window of 2592 x 1944.
- * The PLL is left as the board set it: pixclk_hz is the platform's. */
+ * The pixel clock (MTP-10): EXTCLK up to 27 MHz through the PLL to 96 MHz, above that EXTCLK itself
+ * (the PLL off); an unknown EXTCLK (0) leaves the PLL as the board set it, at the typical 96 MHz. */
 #include "bt_sensor.h"
 
 enum {
     R_ROW_START = 0x01, R_OUTPUT_CONTROL = 0x07, R_SHUTTER_UPPER = 0x08, R_PIXEL_CLOCK = 0x0A, R_RESTART = 0x0B,
     R_RST = 0x0D, R_READ_MODE_2 = 0x20, R_ROW_ADDRESS_MODE = 0x22, R_GLOBAL_GAIN = 0x35,
+    R_PLL_CONTROL = 0x10, R_PLL_CONFIG_1 = 0x11, R_PLL_CONFIG_2 = 0x12, PLL_PWROFF = 0x0050, PLL_PWRON = 0x0051,
+    PLL_USEPLL = 0x0002,
     OUTPUT_CONTROL_DEF = 0x1F82, READ_MODE_2_ROW_BLC = 1u << 6, FRAME_RESTART = 1u << 0,
     COLUMN_OFFSET = 16, ROW_OFFSET = 54, HBLANK_MIN = 450, ROW_MIN_HALF = 41 + 346 + 99
 };
 
+/* MTP-10 (Linux mt9p031.c, mt9p031_clk_setup's PLL limits, and aptina-pll.c: an even P1) */
+#define EXT_MIN 6000000u
+#define EXT_MAX 27000000u
+#define EXTCLK_MAX 96000000u /* without the PLL: the pixel clock's own limit */
+#define INT_MIN 2000000u
+#define INT_MAX 13500000u
+#define VCO_MIN 180000000u
+#define VCO_MAX 360000000u
+
+int bt_mt9p031_pll(uint32_t extclk_hz, uint32_t pix_hz, bt_sensor_pll *pll) {
+    if (extclk_hz < EXT_MIN || extclk_hz > EXT_MAX || pix_hz == 0) return BT_SENSOR_RANGE;
+    if (pix_hz > EXTCLK_MAX) pix_hz = EXTCLK_MAX;
+    bt_sensor_pll best = {0, 0, 0, 0};
+    for (uint32_t n = 1; n <= 64; n++) {
+        if (extclk_hz / n > INT_MAX || extclk_hz < INT_MIN * n) continue; /* the PLL's input after N */
+        for (uint32_t p1 = 2; p1 <= 128; p1 += 2) {
+            /* the largest M whose pixel clock stays at or below pix_hz */
+            uint64_t m = (uint64_t)pix_hz * n * p1 / extclk_hz;
+            if (m > 255) m = 255;
+            if (m < 16) continue;
+            const uint64_t vco = (uint64_t)extclk_hz * m / n;
+            if (vco < VCO_MIN || vco > VCO_MAX) continue;
+            const uint32_t pix = (uint32_t)((uint64_t)extclk_hz * m / ((uint64_t)n * p1));
+            if ((uint64_t)extclk_hz * m == (uint64_t)pix_hz * n * p1) { /* exact: the first (smallest N, P1) */
+                *pll = (bt_sensor_pll){(uint32_t)m, n, p1, pix_hz};
+                return BT_SENSOR_OK;
+            }
+            if (pix > best.pix_hz) best = (bt_sensor_pll){(uint32_t)m, n, p1, pix};
+        }
+    }
+    if (!best.pix_hz) return BT_SENSOR_RANGE;
+    *pll = best;
+    return BT_SENSOR_OK;
+}
+
+/* the pixel clock from EXTCLK; the PLL is set up as Linux does (mt9p031_pll_enable): powered, its
+ * dividers written, at least 1 ms to lock, then used. The portable driver has no timer: the lock time
+ * is nine chip-version reads, each at least 48 bits at the sensor's 400 kHz maximum (120 us) */
+static int clock(bt_sensor *s) {
+    if (!s->extclk_hz) return BT_SENSOR_OK; /* unknown: as the board set it */
+    if (s->extclk_hz > EXT_MAX) {
+        if (s->extclk_hz > EXTCLK_MAX) return BT_SENSOR_RANGE;
+        const bt_sensor_reg off[] = {{R_PLL_CONTROL, PLL_PWROFF}};
+        s->pixclk_hz = s->extclk_hz;
+        return bt_sensor_write_list(s, off, 1);
+    }
+    bt_sensor_pll p;
+    int r = bt_mt9p031_pll(s->extclk_hz, EXTCLK_MAX, &p);
+    if (r != BT_SENSOR_OK) return r;
+    const bt_sensor_reg on[] = {{R_PLL_CONTROL, PLL_PWRON},
+                                {R_PLL_CONFIG_1, (uint16_t)(p.m << 8 | (p.n - 1))},
+                                {R_PLL_CONFIG_2, (uint16_t)(p.p1 - 1)}};
+    if ((r = bt_sensor_write_list(s, on, 3)) != BT_SENSOR_OK) return r;
+    for (int i = 0; i < 9; i++) {
+        uint16_t id = 0;
+        if ((r = bt_sensor_read_reg(s, 0x00, &id)) != BT_SENSOR_OK) return r;
+        if (id != s->ops->chip_id) return BT_SENSOR_ID;
+    }
+    const bt_sensor_reg use[] = {{R_PLL_CONTROL, PLL_PWRON | PLL_USEPLL}};
+    if ((r = bt_sensor_write_list(s, use, 1)) != BT_SENSOR_OK) return r;
+    s->pixclk_hz = p.pix_hz;
+    return BT_SENSOR_OK;
+}
+
 static int start(bt_sensor *s) {
+    if (s->extclk_hz > EXTCLK_MAX || (s->extclk_hz && s->extclk_hz < EXT_MIN)) return BT_SENSOR_RANGE;
     static const bt_sensor_reg seq[] = {
         {R_RST, 1}, {R_RST, 0},                            /* reset (Linux mt9p031_reset) */
         {R_PIXEL_CLOCK, 0},                                /* pixel clock undivided */
@@ -24,7 +92,8 @@ static int start(bt_sensor *s) {
         {R_OUTPUT_CONTROL, OUTPUT_CONTROL_DEF},            /* chip enable */
         {R_RESTART, FRAME_RESTART},                        /* start a frame (Linux s_stream) */
     };
-    return bt_sensor_write_list(s, seq, sizeof seq / sizeof seq[0]);
+    const int r = bt_sensor_write_list(s, seq, sizeof seq / sizeof seq[0]);
+    return r != BT_SENSOR_OK ? r : clock(s); /* Linux s_stream: the PLL last */
 }
 
 /* R0x01..R0x06: row start, column start, height - 1, width - 1, hblank - 1, vblank - 1; one register a

@@ -138,10 +138,11 @@ int bt_sensor_set_blanking(bt_sensor *s, uint32_t hblank, uint32_t vblank) {
 }
 
 int bt_sensor_open(bt_sensor *s, const bt_sensor_ops *ops, const bt_i2c_bus *bus, uint8_t addr,
-                   uint32_t pixclk_hz, uint32_t exposure_us, uint32_t gain_milli) {
+                   uint32_t extclk_hz, uint32_t exposure_us, uint32_t gain_milli) {
     memset(s, 0, sizeof *s);
     s->ops = ops, s->bus = bus, s->addr = addr;
-    s->pixclk_hz = pixclk_hz ? pixclk_hz : ops->pixclk_hz;
+    s->extclk_hz = extclk_hz;
+    s->pixclk_hz = extclk_hz ? extclk_hz : ops->pixclk_hz; /* a sensor with a PLL sets it in start() */
     uint16_t id = 0;
     int r = bt_sensor_read_reg(s, 0x00, &id);
     if (r != BT_SENSOR_OK) return r;
@@ -155,14 +156,14 @@ int bt_sensor_open(bt_sensor *s, const bt_sensor_ops *ops, const bt_i2c_bus *bus
     return bt_sensor_set_gain(s, gain_milli ? gain_milli : 1000);
 }
 
-int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t pixclk_hz, uint32_t exposure_us,
+int bt_sensor_probe(bt_sensor *s, const bt_i2c_bus *bus, uint32_t extclk_hz, uint32_t exposure_us,
                     uint32_t gain_milli) {
     static const bt_sensor_ops *const models[] = {&bt_mt9v034_ops, &bt_mt9p031_ops};
     int result = BT_SENSOR_BUS;
     for (unsigned m = 0; m < sizeof models / sizeof models[0]; m++)
         for (unsigned a = 0; a < 4 && models[m]->addrs[a]; a++) {
-            const int r = bt_sensor_open(s, models[m], bus, models[m]->addrs[a], pixclk_hz, exposure_us, gain_milli);
-            if (r == BT_SENSOR_OK) return r;
+            const int r = bt_sensor_open(s, models[m], bus, models[m]->addrs[a], extclk_hz, exposure_us, gain_milli);
+            if (r == BT_SENSOR_OK || r == BT_SENSOR_RANGE) return r; /* RANGE: found, but not at this clock */
             if (r == BT_SENSOR_ID) result = BT_SENSOR_ID; /* something answered, not this model */
         }
     memset(s, 0, sizeof *s);

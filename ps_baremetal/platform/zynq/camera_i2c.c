@@ -44,5 +44,7 @@ const bt_i2c_bus *bt_camera_i2c(void) {
     return cdns_i2c_init(&i2c0, 400000u) == 0 ? &bus : 0;
 }
 
-/* the sensor module's pixel clock is the board's: 0 lets the driver assume the sensor's typical one */
-uint32_t bt_camera_pixclk_hz(void) { return 0; }
+/* the sensor module's master clock is its own oscillator's, not known here: 0 lets the driver assume
+ * the sensor's typical pixel clock (a module whose EXTCLK is known: return it, and an MT9P031's PLL is
+ * set up from it) */
+uint32_t bt_camera_extclk_hz(void) { return 0; }

@@ -5,4 +5,4 @@
 #include "bt_i2c.h"
 
 const bt_i2c_bus *bt_camera_i2c(void) { return 0; }
-uint32_t bt_camera_pixclk_hz(void) { return 0; }
+uint32_t bt_camera_extclk_hz(void) { return 0; }

@@ -23,7 +23,7 @@ int bt_can_send(const bt_can_frame *f);
 int bt_can_recv(bt_can_frame *f);
 void bt_can_health_get(bt_can_health *h);
 const bt_i2c_bus *bt_camera_i2c(void); /* camera_i2c.c (ZedBoard: I2C0 through EMIO), camera_none.c (QEMU) */
-uint32_t bt_camera_pixclk_hz(void);
+uint32_t bt_camera_extclk_hz(void);
 
 static bt_app app;
 static uint32_t can_bitrate;
@@ -109,7 +109,7 @@ int main(void) {
             "not accessed; the console and CAN status keep working (docs/flashing.md)\n");
     if (pl) { /* the camera bus runs through the PL (EMIO): only with a bitstream */
         zynq.camera_i2c = bt_camera_i2c();
-        zynq.camera_pixclk_hz = bt_camera_pixclk_hz();
+        zynq.camera_extclk_hz = bt_camera_extclk_hz();
     }
     const bt_app_status st = bt_app_init(&app, &zynq, 0, 0);
     if (pl && st == BT_APP_NO_IP) say("blobtrack: no BLOB IP at 0x43C00000 (is the bitstream the blobtrack design?)\n");
