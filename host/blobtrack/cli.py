@@ -177,7 +177,8 @@ def rtl_run(images, threshold, weight, min_count, max_count, roi, json_out, engi
                    "by 2 % on any sensor).")
 @click.option("--centre", type=(float, float), default=None, metavar="CX CY",
               help="Centre of distortion, pixels (default: the sensor's centre); the firmware is told it too.")
-@click.option("--exposure", type=click.FloatRange(1, 10000), default=20.0, show_default=True, help="Exposure, us.")
+@click.option("--exposure", type=click.FloatRange(1, 10000), default=50.0, show_default=True,
+              help="Exposure, us: the firmware sets the sensor's shutter to it (whole rows), the LEDs are integrated over it.")
 @click.option("--shot-gain", type=click.FloatRange(0, 1000), default=4.0, show_default=True,
               help="Electrons per DN for shot noise (0: no shot noise).")
 @click.option("--noise", type=click.FloatRange(0, 50), default=2.0, show_default=True, help="Read noise, DN.")

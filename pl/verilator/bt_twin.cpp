@@ -15,7 +15,8 @@
 // and VBLANK clocks after each frame; the application's IP ROI filter selects.
 // Driven over stdin/stdout by blobtrack.twin.system, one command a line:
 //   camera SENSOR_W SENSOR_H HBLANK VBLANK RATE   the camera without --sensor
-//   expose                     the next frame's window: "W x0 y0 x1 y1 clock"
+//   expose                     the next frame's window: "W x0 y0 x1 y1 clock exposure_ns" (the
+//                              sensor's exposure of that frame; 0 without a sensor)
 //   frame PATH                 stream a PGM of the latched window's size, then its blanking
 //   run N                      N clocks (interrupts served)
 //   uart TEXT                  a console line into the application's UART
@@ -96,6 +97,7 @@ struct Twin {
     bool has_sensor = false;
     bt_sensor_model sensor{};
     uint32_t pixclk_hz = 0;
+    uint64_t exposure_ns = 0;  // the sensor's integration time for the next frame (its latched shutter)
     uint64_t i2c_bits = 0;
     int latches = 0;  // frame ends queued in `cam`
     // idle stretches skipped (see skip_idle); exact: never skip
@@ -417,6 +419,8 @@ void sensor_exposure() {
     T->rate = T->pixclk_hz / 100e6 > 3.0 ? 3.0 : T->pixclk_hz / 100e6;
     T->hblank = (uint32_t)(f.hblank_clocks * k + 0.5);
     T->vblank = (uint32_t)((double)(f.frame_clocks - (uint64_t)f.h * f.row_clocks) * k + 0.5);
+    // the exposure this frame integrated: its shutter rows of its row time (MTV-7/MTP-5)
+    T->exposure_ns = (uint64_t)((double)f.shutter_rows * f.row_clocks * 1e9 / T->pixclk_hz + 0.5);
 }
 
 void push_beat(const Beat &b, uint64_t n = 1) {
@@ -561,8 +565,8 @@ int main(int argc, char **argv) {
         } else if (!std::strcmp(line, "expose")) {
             if (T->has_sensor) sensor_exposure(); // what the sensor latched at the last frame's end
             // the readout starts behind what is still queued (a sensor's vertical blanking)
-            std::printf("W %u %u %u %u %" PRIu64 "\n", T->latched[0], T->latched[1], T->latched[2], T->latched[3],
-                        T->clocks + T->cam_beats);
+            std::printf("W %u %u %u %u %" PRIu64 " %" PRIu64 "\n", T->latched[0], T->latched[1], T->latched[2],
+                        T->latched[3], T->clocks + T->cam_beats, T->exposure_ns);
         } else if (std::sscanf(line, "frame %2999s", path) == 1) {
             std::string err;
             if (!queue_frame(path, err)) std::printf("U twin: %s\n", err.c_str());

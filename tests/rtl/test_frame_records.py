@@ -9,6 +9,9 @@ from blobtrack.model import FLAG_NAMES, FRAME_FIELDS, Config, run_frame
 from blobtrack.rtl import CameraTiming, CoreSize, run_ghdl, run_verilator
 from blobtrack.verify.report import frame_record
 
+# one worker runs the module: its module-scoped fixture (the runs) is computed once, not on each worker
+pytestmark = pytest.mark.xdist_group("frame_records")
+
 SIZE = CoreSize(140, 128, labels=128, join_depth=64)
 CFG = Config(threshold=128, min_count=2)
 TIMING = CameraTiming(hblank=3, vblank=5)

@@ -54,7 +54,7 @@ class DemoConfig:
     seed: int = 0
     sensor: str = "752x480"
     k: float = 1e-7                 # barrel distortion, 1/px^2 (eq. 5.6); the firmware is told the same
-    exposure_us: float = 20.0
+    exposure_us: float = 50.0       # the firmware's `exposure` (the sensor rounds it to rows)
     read_noise: float = 2.0
     gain_e: float = 4.0             # electrons per DN (shot noise); 0: none
     centre: tuple[float, float] | None = None  # centre of distortion (default: the sensor's centre)
@@ -109,6 +109,9 @@ def make_scene(cfg: DemoConfig) -> tuple[Scene, list[PIController]]:
             cx, cy = w / 2, h * (0.5 + 0.25 * ((pair % 3) - 1))
             path = Line(cx - 120 * sx, cy + 17 * side, cx + 120 * sx, cy + 17 * side, 0.08 / v, phase=0.15 if side > 0 else 0.75)
         robots.append(Robot(path))
+    # an LED's peak: 230 DN at the nominal exposure; the sensor integrates whole rows (50 us: 2 rows of
+    # 25.9 us in a 98-wide MT9V034 window, 51.8 us; 2 of 30.5 us in its full frame, 61 us, where the
+    # spots' tops clip at 255): brightness follows the exposure the frame integrated
     cam = Camera(w, h, exposure_us=cfg.exposure_us, led_flux=230.0 / cfg.exposure_us, read_noise=cfg.read_noise,
                  gain_e=cfg.gain_e)
     cx, cy = cfg.centre or (w / 2, h / 2)
@@ -120,6 +123,7 @@ class FrameMeta:
     window: tuple[int, int, int, int]
     clock: int          # readout start
     t: float            # the instant it shows (mid-exposure), seconds
+    exposure_s: float = 0.0  # the exposure it was integrated with (the sensor's latched shutter)
 
 
 @dataclass
@@ -186,6 +190,8 @@ def _configure(twin: Twin, cfg: DemoConfig, scene: Scene, pitch: float) -> None:
     lines = [f"set robots {cfg.robots}", f"set pixel_pitch {pitch}", f"set roi_half {ROI_HALF[cfg.sensor]}",
              f"set distortion_c {scene.lens.cx} {scene.lens.cy}", f"set distortion_k {cfg.k!r}",
              f"set led_spacing {min(spacing) * 0.7:.1f} {max(spacing) * 1.3:.1f}"]
+    if cfg.camera.sensor:  # the sensor's shutter: what the scene's LEDs are integrated over
+        lines.append(f"set exposure {max(1, round(cfg.exposure_us))}")
     for line in lines:
         reply = twin.uart(line)
         if not reply or reply[-1] != "OK":
@@ -242,9 +248,10 @@ def run(cfg: DemoConfig, progress=None) -> DemoResult:
                     sent = len(twin.can)
                 if k < cfg.frames:
                     e = twin.expose()
-                    t = scene.exposure_time(e.clock / CLOCK_HZ)
-                    frames.append(FrameMeta(e.window, e.clock, t))
-                    img = scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=cfg.exposure_us * 1e-6)
+                    exposure_s = e.exposure_ns * 1e-9 or cfg.exposure_us * 1e-6  # the sensor's own, if any
+                    t = scene.exposure_time(e.clock / CLOCK_HZ, exposure_s)
+                    frames.append(FrameMeta(e.window, e.clock, t, exposure_s))
+                    img = scene.render(t, e.window, seed=cfg.seed * 1_000_003 + k, exposure_s=exposure_s)
                     if cfg.keep_images:
                         images.append(img)
                     twin.frame(img)

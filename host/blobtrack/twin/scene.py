@@ -148,20 +148,21 @@ class Scene:
     camera: Camera = field(default_factory=Camera)
     lens: Lens = field(default_factory=Lens)
 
-    def exposure_time(self, readout_start_s: float) -> float:
-        """The instant a frame shows: the middle of its exposure, which ends when readout starts
-        (a global shutter)."""
-        return readout_start_s - self.camera.exposure_us * 0.5e-6
+    def exposure_time(self, readout_start_s: float, exposure_s: float | None = None) -> float:
+        """The instant a frame shows: the middle of its exposure (default the camera's), which ends
+        when readout starts (a global shutter)."""
+        return readout_start_s - (exposure_s if exposure_s else self.camera.exposure_us * 1e-6) * 0.5
 
     def render(self, t: float, window: tuple[int, int, int, int] | None = None, seed: int = 0,
                exposure_s: float | None = None) -> np.ndarray:
         """The sensor's window (x0, y0, x1, y1 inclusive; default the whole sensor) at time t. With
-        exposure_s the LEDs are integrated over [t - exposure/2, t + exposure/2] (motion blur)."""
+        exposure_s the LEDs are integrated over [t - exposure/2, t + exposure/2] (motion blur), and
+        their brightness is the flux times that exposure."""
         c = self.camera
         x0, y0, x1, y1 = window or (0, 0, c.width - 1, c.height - 1)
         rng = np.random.default_rng(seed)
         img = np.full((y1 - y0 + 1, x1 - x0 + 1), c.background)
-        peak = c.led_flux * c.exposure_us
+        peak = c.led_flux * (exposure_s * 1e6 if exposure_s else c.exposure_us)
         steps = 1 if not exposure_s else 4
         times = [t] if steps == 1 else [t + exposure_s * ((i + 0.5) / steps - 0.5) for i in range(steps)]
         reach = math.ceil(5 * c.sigma)

@@ -94,12 +94,14 @@ class CameraTiming:
 
 @dataclass(frozen=True)
 class Exposure:
-    """A frame's readout window (inclusive sensor pixels) and the clock its readout started."""
+    """A frame's readout window (inclusive sensor pixels), the clock its readout started, and (with
+    the sensor camera) the exposure the sensor integrated it with, from its latched shutter."""
     x0: int
     y0: int
     x1: int
     y1: int
     clock: int
+    exposure_ns: int = 0
 
     @property
     def window(self) -> tuple[int, int, int, int]:
