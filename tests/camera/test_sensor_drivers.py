@@ -327,12 +327,19 @@ def test_start_sets_up_the_pll_from_a_24_mhz_extclk_as_linux_does():
     assert abs(1 / l.bt_sensor_frame_time(s) - 14.0) < 0.3
 
 
-def test_an_extclk_above_the_pll_input_runs_the_sensor_at_extclk():
+def clocked(kind: int, addr: int, extclk: int):
+    """A sensor model fed extclk, opened by the driver told the same clock: (ffi, lib, model, sensor, status)."""
     ffi, l = lib()
-    m = model(MT9P031, 0x5D)
-    m.extclk_hz = 48_000_000
+    m = model(kind, addr)
+    m.extclk_hz = extclk
     s = ffi.new("bt_sensor *")
-    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9p031_ops"), Bus(m).bus, 0x5D, 48_000_000, 2000, 1000) == OK
+    ops = ffi.addressof(l, "bt_mt9v034_ops" if kind == MT9V034 else "bt_mt9p031_ops")
+    return ffi, l, m, s, l.bt_sensor_open(s, ops, Bus(m).bus, addr, extclk, 2000, 1000)
+
+
+def test_an_extclk_above_the_pll_input_runs_the_sensor_at_extclk():
+    ffi, l, m, s, rc = clocked(MT9P031, 0x5D, 48_000_000)
+    assert rc == OK
     assert s.pixclk_hz == 48_000_000 and readout(m)["pixclk_hz"] == 48_000_000 and m.live[0x10] == 0x0050
     assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9p031_ops"), Bus(m).bus, 0x5D, 100_000_000, 2000, 1000) == RANGE
     assert l.bt_sensor_probe(s, Bus(model(MT9P031, 0x5D)).bus, 5_000_000, 2000, 1000) == RANGE
@@ -350,10 +357,7 @@ def test_the_model_counts_a_pll_used_before_it_was_powered():
 
 def test_the_mt9v034_runs_at_its_sysclk():
     """MTV-8: the row time is counted in master clocks, PIXCLK follows SYSCLK."""
-    ffi, l = lib()
-    m = model(MT9V034, 0x48)
-    m.extclk_hz = 25_000_000
-    s = ffi.new("bt_sensor *")
-    assert l.bt_sensor_open(s, ffi.addressof(l, "bt_mt9v034_ops"), Bus(m).bus, 0x48, 25_000_000, 2000, 1000) == OK
+    _ffi, l, m, s, rc = clocked(MT9V034, 0x48, 25_000_000)
+    assert rc == OK
     assert s.pixclk_hz == 25_000_000 and readout(m)["pixclk_hz"] == 25_000_000
     assert abs(l.bt_sensor_row_time(s) - (752 + 61) / 25e6) < 1e-12
