@@ -228,38 +228,44 @@ def test_a_sensor_window_is_used_for_the_frame_after_the_one_it_was_written_in(a
     """bt_sensor.h / MTV-9: the sensor latches its window when a frame's readout ends, so a window the
     application writes after frame k's record applies from frame k + 2; the regions of frame k + 1 are
     still in the old window's coordinates. A frame whose predecessor's record is missing, or whose window
-    write ended too close to the previous frame's end to tell, is reported and not tracked."""
+    write ended too close to the previous frame's end to tell, is reported and not tracked. The first
+    frame after the start is integrated with the reset's shutter (the shutter takes effect a frame after
+    the window): not tracked either."""
     m = app.lib.shim_sensor(0, 0x48)
     app.ip.regs[regs.address("cycle_counter")] = 1000
     assert app.lib.shim_init(0, 0) == 0
     assert app.console(b"set robots 1") == ["robots 1", "OK"]
     full = (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3])
     assert full == (0, 0, 640, 480)
-    # frame 0: the full window; the robot's LEDs at x 300 and 310: the tracker initialises, asks for a window
-    frame_of(app, 0, [(300, 200), (310, 200)], 2000, 3000, 3100)
+    # frame 0: the reset's exposure: reported, not tracked; the tracker still wants the whole image
+    assert frame_of(app, 0, [(300, 200), (310, 200)], 1200, 1800, 1900) == []
+    assert app.lib.shim_counters().frames_untracked == 1
+    assert (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3]) == full
+    # frame 1: the full window; the robot's LEDs at x 300 and 310: the tracker initialises, asks for a window
+    frame_of(app, 1, [(300, 200), (310, 200)], 2000, 3000, 3100)
     win_b = (m.pending[1] - 1, m.pending[2] - 5, m.pending[4], m.pending[3])
     assert win_b[2] == win_b[3] == 98 and win_b[0] % 2 == 0  # 2 roi_half + 1 = 97, aligned to 98 (MTV-5)
     # the IP filters nothing: the sensor's window changes two frames later than the IP's registers would
     assert app.ip.regs[regs.address("roi_start")] == 0 and app.ip.regs[regs.address("roi_end")] == 639 | 479 << 16
-    # frame 1 was read with the full window still (B was written after frame 0 had ended): a window the
+    # frame 2 was read with the full window still (B was written after frame 1 had ended): a window the
     # tracker asked for before its initialisation, stale (bt_track: BT_TRACK_STALE), so no pose from it
-    assert frame_of(app, 1, [(300, 200), (310, 200)], 4000, 5000, 5100) == []
-    # frame 2 was read with B: its regions are in B's coordinates
-    poses = frame_of(app, 2, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 6000, 7000, 7100)
+    assert frame_of(app, 2, [(300, 200), (310, 200)], 4000, 5000, 5100) == []
+    # frame 3 was read with B: its regions are in B's coordinates
+    poses = frame_of(app, 3, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 6000, 7000, 7100)
     assert len(poses) == 1 and pose_x_px(poses[0][1]) == pytest.approx(305, abs=0.01)
     untracked = app.lib.shim_counters().frames_untracked
-    # a record lost (frame 4 follows frame 2): which window frame 4 had cannot be told
-    assert frame_of(app, 4, [(10, 10), (20, 10)], 10000, 11000, 11100) == []
+    # a record lost (frame 5 follows frame 3): which window frame 5 had cannot be told
+    assert frame_of(app, 5, [(10, 10), (20, 10)], 10000, 11000, 11100) == []
     assert app.lib.shim_counters().frames_untracked == untracked + 1
-    # frame 5: its predecessor's record is there (4, last pixel 11000); the window written at 11100 is
-    # younger than it: frame 5 used the one written at 7100
-    frame_of(app, 5, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 12000, 13000, 13100)
+    # frame 6: its predecessor's record is there (5, last pixel 11000); the window written at 11100 is
+    # younger than it: frame 6 used the one written at 7100
+    frame_of(app, 6, [(300 - win_b[0], 200 - win_b[1]), (310 - win_b[0], 200 - win_b[1])], 12000, 13000, 13100)
     assert app.lib.shim_counters().frames_untracked == untracked + 1
-    # frame 6: the previous frame ended at 13000, the window was written at 13100 + ... (after it) and the
+    # frame 7: the previous frame ended at 13000, the window was written at 13100 + ... (after it) and the
     # one before at 11100: fine; now make a write land 100 clocks before a frame's end: ambiguous
     app.ip.regs[regs.address("cycle_counter")] = 14900
     assert app.console(b"set threshold 120") == ["threshold 120", "OK"]  # a configuration change writes the window
-    frame_of(app, 6, [(1, 1), (11, 1)], 14000, 15000, 15100)
-    frame_of(app, 7, [(1, 1), (11, 1)], 16000, 17000, 17100)
+    frame_of(app, 7, [(1, 1), (11, 1)], 14000, 15000, 15100)
+    frame_of(app, 8, [(1, 1), (11, 1)], 16000, 17000, 17100)
     assert app.lib.shim_counters().frames_untracked == untracked + 2
     assert m.violations == 0

@@ -43,9 +43,10 @@ def test_poses_on_the_bus_match_the_ground_truth(demo):
     assert len(res.status) == FRAMES and res.bus_errors == 0
     assert any(line.startswith("camera: MT9V034") for line in res.console)  # the sensor driver found it
     before = [r for r in res.poses if r.frame < CMD_AT and not r.pose.lost]
-    # one pose a fast-tracking frame, three from the start frame; the second frame is the start's full
-    # window still in the sensor's pipeline (stale for the tracker: no pose)
-    assert len(before) == 3 + (CMD_AT - 2)
+    # the first frame has the sensor's reset exposure (not tracked), the second initialises (three
+    # poses), the third is the start's full window still in the sensor's pipeline (stale for the
+    # tracker: no pose), then one pose a fast-tracking frame
+    assert len(before) == 3 + (CMD_AT - 3)
     errs = []
     pitch = SENSORS[res.cfg.sensor][2]
     for r in before:
@@ -76,12 +77,12 @@ def test_the_sensor_reads_aligned_windows_at_its_own_frame_time(demo):
     to 100 MHz clocks)."""
     res, ev = demo
     w, h, _ = SENSORS[res.cfg.sensor]
-    assert res.frames[0].window == res.frames[1].window == (0, 0, w - 1, h - 1)
-    sizes = {(f.window[2] - f.window[0] + 1, f.window[3] - f.window[1] + 1) for f in res.frames[2:CMD_AT]}
+    assert res.frames[0].window == res.frames[1].window == res.frames[2].window == (0, 0, w - 1, h - 1)
+    sizes = {(f.window[2] - f.window[0] + 1, f.window[3] - f.window[1] + 1) for f in res.frames[3:CMD_AT]}
     assert sizes == {(98, 98)}
     assert all(f.window[0] % 2 == 0 and f.window[1] % 2 == 0 for f in res.frames)
     want = ((98 + 4) * 690 + 4) / PIXCLK * 100e6
-    fast = ev["fast_clocks"][:CMD_AT - 3]
+    fast = ev["fast_clocks"][:CMD_AT - 4]
     assert fast and all(math.isclose(c, want, rel_tol=0.01) for c in fast), (want, fast[:5])
     full = ((480 + 4) * (752 + 61) + 4) / PIXCLK * 100e6
     assert math.isclose(ev["full_clocks"][0], full, rel_tol=0.01), (full, ev["full_clocks"][:2])
@@ -93,12 +94,13 @@ def test_each_frame_is_integrated_with_the_exposure_the_sensor_latched(demo):
     """MTV-7/MTV-9: the shutter is whole rows of the row time and a write of it is integrated with from
     the frame after the next frame end. The first frame still has the reset's 480 rows (R0x0B), the
     second the firmware's default 1000 us (33 rows of the full frame's 813 clocks), then the demo's 50 us:
-    2 rows of a 98-wide window's 690 clocks (51.8 us)."""
+    2 rows of the full frame (61.0 us), then of a 98-wide window's 690 clocks (51.8 us)."""
     res, _ = demo
     full_row, fast_row = (752 + 61) / PIXCLK, 690 / PIXCLK
     assert math.isclose(res.frames[0].exposure_s, 480 * full_row, abs_tol=1e-9)  # the twin reports ns
     assert math.isclose(res.frames[1].exposure_s, round(1000e-6 / full_row) * full_row, abs_tol=1e-9)
-    assert all(math.isclose(f.exposure_s, 2 * fast_row, abs_tol=1e-9) for f in res.frames[2:CMD_AT])
+    assert math.isclose(res.frames[2].exposure_s, 2 * full_row, abs_tol=1e-9)
+    assert all(math.isclose(f.exposure_s, 2 * fast_row, abs_tol=1e-9) for f in res.frames[3:CMD_AT])
 
 
 def test_a_command_from_another_node_takes_effect_on_the_next_frame(demo):
@@ -117,17 +119,19 @@ def test_a_command_from_another_node_takes_effect_on_the_next_frame(demo):
 def test_ghdl_and_verilator_give_the_same_poses():
     """A short run's windows through the GHDL simulation of the core (the RTL, its hazard checks on),
     its regions through the host build of the C library with the sensor's pipeline (a window read two
-    frames after the frame it was asked for after): the poses the Verilator twin put on CAN. The second
-    frame is the start's full window still in the sensor's pipeline, stale for the tracker whatever its
-    regions (bt_track: BT_TRACK_STALE): GHDL skips it, the replay gets none (a 752 x 480 frame less)."""
+    frames after the frame it was asked for after): the poses the Verilator twin put on CAN. The first
+    frame (the sensor's reset exposure, not tracked) and the third (the start's full window still in the
+    sensor's pipeline, stale for the tracker: BT_TRACK_STALE) give no pose whatever their regions: GHDL
+    skips them, the replay gets none (two 752 x 480 frames less)."""
     cfg = DemoConfig(frames=12, scene="mixed", keep_images=True)
     res = run(cfg)
     w, h, pitch = SENSORS[cfg.sensor]
-    assert res.frames[1].window == (0, 0, w - 1, h - 1) and not any(r.frame == 1 for r in res.poses)
-    ghdl = run_ghdl([res.images[0], *res.images[2:]], Config(threshold=128), CoreTiming(hblank=8, vblank=200),
+    assert res.frames[2].window == (0, 0, w - 1, h - 1) and not any(r.frame in (0, 2) for r in res.poses)
+    ghdl = run_ghdl([res.images[1], *res.images[3:]], Config(threshold=128), CoreTiming(hblank=8, vblank=200),
                     size=CoreSize(w, h, labels=w // 2, join_depth=w // 8))
-    ghdl.insert(1, None)
-    assert [f.status["regions"] for f in ghdl if f] == [s["regions"] for i, s in enumerate(res.status) if i != 1]
+    ghdl.insert(0, None)
+    ghdl.insert(2, None)
+    assert [f.status["regions"] for f in ghdl if f] == [s["regions"] for i, s in enumerate(res.status) if i not in (0, 2)]
     scene = res.scene
     asked: list = []
     want = qemu.expected_poses([f.regions if f else [] for f in ghdl], w, h, windows=asked,
@@ -153,7 +157,7 @@ def test_idle_stretches_at_once_give_the_clocks_and_bytes_of_every_clock():
     advanced at once put the same frames on CAN at the same clocks and read the same windows."""
     cfg = {"frames": 8, "scene": "mixed"}
     fast, exact = run(DemoConfig(**cfg)), run(DemoConfig(**cfg, exact=True))
-    assert exact.skipped == 0 and fast.skipped > 0.25 * fast.clocks  # two full frames of 1.5 M clocks, then windows
+    assert exact.skipped == 0 and fast.skipped > 0.2 * fast.clocks  # three full frames of 1.5 M clocks, then windows
     assert fast.clocks == exact.clocks
     assert [(f.window, f.clock) for f in fast.frames] == [(f.window, f.clock) for f in exact.frames]
     assert fast.status == exact.status and len(fast.status) == 8

@@ -76,7 +76,8 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
     sensor_origins: the frames come from an image sensor's readout windows, frame f's regions are in
     the coordinates of its window, whose origin on the sensor is sensor_origins[f] (the sensor aligns
     it); the sensor latches a window at a frame's end, so frame f was read with the window the
-    tracker asked for after frame f - 2 (bt_app.c sensor_window_of; frames 0 and 1: the start's).
+    tracker asked for after frame f - 2 (bt_app.c sensor_window_of; frames 0 and 1: the start's), and
+    frame 0, integrated with the sensor's reset shutter, is not tracked (bt_app.c).
     The windows the tracker asked for (where they lie on the sensor: moved by the lens, unaligned) are
     appended to `windows` when given, one a frame: the one that frame was read with."""
     ffi, lib = clib.ffi_lib()
@@ -113,6 +114,8 @@ def expected_poses(regions_per_frame: list[list[dict]], width: int, height: int,
             x, y = (d["wcog_x"], d["wcog_y"]) if d["has_wcog"] else (d["cog_x"], d["cog_y"])
             lib.bt_optics_undistort(optics, x + ox, y + oy, xu, yu)
             pts.append({"x": xu[0], "y": yu[0], "size": r["count"]})
+        if sensor_origins is not None and f == 0:
+            continue  # the reset's exposure: not tracked
         arr = ffi.new("bt_track_point[]", pts or 1)
         full = ffi.new("bt_window *", {"x0": win.x0, "y0": win.y0, "x1": win.x1, "y1": win.y1, "target": win.target,
                                         "epoch": win.epoch})

@@ -254,6 +254,11 @@ static uint32_t record(bt_app *a) {
         a->cnt.frames_untracked++;
     } else if (!used) {
         a->cnt.frames_untracked++; /* which window the sensor read cannot be told */
+    } else if (a->has_sensor && !a->have_prev) {
+        /* the first frame after the sensor's start is read with the start's window but integrated with
+         * the reset's shutter (the shutter takes effect a frame after the window, MTV-9/MTP-7): the
+         * MT9P031's 1943 rows are 70 ms, smearing moving robots; the tracker starts on the next one */
+        a->cnt.frames_untracked++;
     } else {
         const double ox = used->sensor ? used->sx0 : 0.0, oy = used->sensor ? used->sy0 : 0.0;
         const bt_optics o = {a->cfg.dist_cx, a->cfg.dist_cy, a->cfg.dist_k, a->cfg.pixel_pitch_um};
