@@ -100,7 +100,7 @@ struct Twin {
     uint64_t exposure_ns = 0;  // the sensor's integration time for the next frame (its latched shutter)
     uint64_t i2c_bits = 0;
     int latches = 0;  // frame ends queued in `cam`
-    // idle stretches skipped (see skip_idle); exact: never skip
+    // idle stretches skipped (see step()); exact: never skip
     bool exact = false;
     uint64_t skipped = 0;
     int64_t cycle_offset = 0;  // the IP's cycle counter minus `clocks` (mod 2^32), read at reset

@@ -56,10 +56,10 @@ int bt_mt9p031_pll(uint32_t extclk_hz, uint32_t pix_hz, bt_sensor_pll *pll) {
 /* the pixel clock from EXTCLK; the PLL is set up as Linux does (mt9p031_pll_enable): powered, its
  * dividers written, at least 1 ms to lock, then used. The portable driver has no timer: the lock time
  * is nine chip-version reads, each at least 48 bits at the sensor's 400 kHz maximum (120 us) */
+/* (start() has refused an EXTCLK outside 6..96 MHz) */
 static int clock(bt_sensor *s) {
     if (!s->extclk_hz) return BT_SENSOR_OK; /* unknown: as the board set it */
     if (s->extclk_hz > EXT_MAX) {
-        if (s->extclk_hz > EXTCLK_MAX) return BT_SENSOR_RANGE;
         const bt_sensor_reg off[] = {{R_PLL_CONTROL, PLL_PWROFF}};
         s->pixclk_hz = s->extclk_hz;
         return bt_sensor_write_list(s, off, 1);
