@@ -5,7 +5,10 @@
 -- pipelined over three clocks (read, RAM output into a register, combine and
 -- write). A read does not see the writes of its own clock and the next one: the
 -- record combined in those clocks for the same label comes from one of two
--- bypass registers instead.
+-- bypass registers instead. Consecutive groups of one label (a run across several
+-- beats) are combined in the bypass and their record is written once, in the
+-- clock of the last of them: a bar's row takes one write of the record, not one
+-- a beat, which leaves the other clocks to the merge side (ONE_COPY_G).
 -- It owns a simple dual-port copy of the feature RAM (one read, one write per
 -- clock) and mirrors every write to the core's true dual-port feature RAM,
 -- whose other port belongs to bt_merge_features. The merge side only ever
@@ -64,7 +67,12 @@ architecture rtl of bt_join_features is
   signal wr_addr_i : natural range 0 to LABELS_G;
   signal c_raddr, c_waddr : natural range 0 to 2 ** CB_C - 1;
   signal ram_rd, wr_data_i : std_logic_vector(FB_C - 1 downto 0);
-  signal we : std_logic := '0';  -- r_slot is written (a register: bt_merge_deferred decides on it)
+  -- r_slot holds a group (its record is combined in this clock; the bypasses take it from here)
+  signal rv : std_logic := '0';
+  -- r_slot's record is written: a group whose label the next group does not carry (write coalescing: a
+  -- run of groups of one label, a bar's row, writes its record once, at its end; a register, since
+  -- bt_merge_deferred decides on it)
+  signal we : std_logic := '0';
 begin
   c_raddr <= lab_addr(In_Slot.lab, 2 ** CB_C - 1);
 
@@ -80,7 +88,7 @@ begin
     Rd_Addr <= lab_addr(In_Slot.lab, LABELS_G)
                when In_Slot.gvalid = '1' and In_Slot.is_new = '0'
                     and not (q_slot.gvalid = '1' and q_slot.lab = In_Slot.lab)
-                    and not (we = '1' and r_slot.lab = In_Slot.lab) else 0;
+                    and not (rv = '1' and r_slot.lab = In_Slot.lab) else 0;
   end generate;
 
   p_comb : process (all)
@@ -112,19 +120,22 @@ begin
       rd_q    <= ram_rd;
       r_slot  <= q_slot;
       r_feat  <= q_feat;
-      we      <= '1' when q_slot.gvalid = '1' and q_slot.lab /= 0 else '0';
-      w1_v    <= we;
+      rv      <= '1' when q_slot.gvalid = '1' and q_slot.lab /= 0 else '0';
+      we      <= '1' when q_slot.gvalid = '1' and q_slot.lab /= 0
+                          and not (In_Slot.gvalid = '1' and In_Slot.lab = q_slot.lab) else '0';
+      w1_v    <= rv;
       w1_lab  <= r_slot.lab;
       w1_data <= wr_data_i;
       w2_v    <= w1_v;
       w2_lab  <= w1_lab;
       w2_data <= w1_data;
       -- in the next clock, w1 is this clock's write and w2 the last one
-      sel1 <= '1' when we = '1' and r_slot.lab = q_slot.lab else '0';
+      sel1 <= '1' when rv = '1' and r_slot.lab = q_slot.lab else '0';
       sel2 <= '1' when w1_v = '1' and w1_lab = q_slot.lab else '0';
       if Rst = '1' then
         q_slot <= SLOT_NONE_C;
         r_slot <= SLOT_NONE_C;
+        rv     <= '0';
         we     <= '0';
         w1_v   <= '0';
         w2_v   <= '0';

@@ -10,6 +10,13 @@
 --   SEND       read the label's record and send it out
 --   MERGE_SEND send A merged with B out
 --   FRAME      send the frame-done marker out
+-- The record of the last MERGE's label is held in a register instead of being
+-- written (the held record): a chain of merges into one target, the children
+-- of a growing master merged into its accumulator one after the other, reads
+-- and writes it there, and a store or send of that label takes it from the
+-- register. It is written back, on port B, by a MERGE into another label, and
+-- dropped when its label is freed. A child merged into an accumulator then
+-- takes one port-B clock (the child's read), not three.
 -- Port B's owner is known from a register (the join side's write enable), so
 -- no decision of this clock reaches the RAM's address. Every output appears two
 -- clocks after its command is carried out, so outputs keep the order of their
@@ -71,7 +78,7 @@ architecture rtl of bt_merge_deferred is
   constant FB_C : positive := feat_bits(WIDTHS_G);
   constant LW_C : positive := bits_for(LABELS_G);
   constant QW_C : positive := 3 + 2 * LW_C + 1;  -- command, label, freed flag, freed label
-  type kind_t is (K_NONE, K_SEND, K_DATA, K_FRAME);
+  type kind_t is (K_NONE, K_SEND, K_HELD, K_DATA, K_FRAME);
 
   signal q_push, q_full, q_valid, q_pop : std_logic;
   signal q_din, q_dout : std_logic_vector(QW_C - 1 downto 0);
@@ -79,6 +86,12 @@ architecture rtl of bt_merge_deferred is
   -- the queue's head waits in registers (the decision then starts from flip-flops, not from the
   -- queue's block-RAM output), with what it needs decoded
   signal h_v, h_rel, h_ram, h_merge : std_logic := '0';
+  -- the head names the held label (h_hit); the head is a MERGE that writes the held record back (h_wb)
+  signal h_hit, h_wb : std_logic := '0';
+  -- the held record (the last MERGE's result, not in the RAM) and its label
+  signal hd_v : std_logic := '0';
+  signal hd_lab : label_t := (others => '0');
+  signal hd_rec : std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0) := (others => '0');
   signal h_cmd : mcmd_t := MC_NONE_S;
   signal h_lab, h_rlab : label_t := (others => '0');
   signal q_cmd : mcmd_t;
@@ -87,7 +100,7 @@ architecture rtl of bt_merge_deferred is
   -- the read carried out in the last clock: into buffer A / B
   signal rd_a_r, rd_b_r : std_logic := '0';
   signal buf_a, buf_b : feat_t := FEAT_ZERO_C;
-  signal merged, rd_feat : feat_t;
+  signal merged, rd_feat, hd_feat : feat_t;
   signal merged_v : std_logic_vector(FB_C - 1 downto 0);
   signal s0_kind : kind_t := K_NONE;
   signal s1_region, s1_frame : std_logic := '0';
@@ -111,47 +124,77 @@ begin
   q_pop <= q_valid and (not h_v or go);
 
   -- the head is carried out when it needs no port or finds port B free; a MERGE not in the clock
-  -- after a store's read (its buffer is loaded at the end of that clock)
+  -- after a store's read from the RAM (its buffer is loaded at the end of that clock)
   go <= '1' when h_v = '1' and (h_ram = '0' or J_WrEn = '0')
                  and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1')) else '0';
 
   merged   <= feat_trim(feat_merge(buf_a, buf_b), WIDTHS_G);
   merged_v <= feat_pack(merged, WIDTHS_G)(FB_C - 1 downto 0);
   rd_feat  <= feat_unpack(B_Rd, WIDTHS_G);
+  hd_feat  <= feat_unpack(hd_rec, WIDTHS_G);
 
-  -- port B: the join side's write, else the head's label (read while it waits: the label is finished,
-  -- the join side reads only growing ones)
-  B_Addr <= J_WrAddr when J_WrEn = '1' else lab_addr(h_lab, LABELS_G);
-  B_We   <= J_WrEn or (go and h_merge);
-  B_Wr   <= J_WrData when J_WrEn = '1' else merged_v;
+  -- port B: the join side's write, else the held record's write-back or the head's label (read while
+  -- it waits: the label is finished, the join side reads only growing ones)
+  B_Addr <= J_WrAddr when J_WrEn = '1' else lab_addr(hd_lab, LABELS_G) when h_wb = '1'
+            else lab_addr(h_lab, LABELS_G);
+  B_We   <= J_WrEn or (go and h_wb);
+  B_Wr   <= J_WrData when J_WrEn = '1' else hd_rec;
 
   p_reg : process (Clk)
     variable f : feat_t;
+    variable nv : std_logic;   -- the held record after this clock: valid, label
+    variable nl, ql : label_t;
+    variable hit : boolean;
   begin
     if rising_edge(Clk) then
       ready_r <= '1' when q_level < DEPTH_G - ROOM_G else '0';
+      -- the held record: a MERGE's result stays in the register (the last one is written back first,
+      -- h_wb); a label freed beside a command carried out is not held any more (its record is dead)
+      nv := hd_v; nl := hd_lab;
+      if go = '1' and h_merge = '1' then
+        nv := '1'; nl := h_lab;
+        hd_rec <= merged_v;
+      end if;
+      if go = '1' and h_rel = '1' and h_rlab = nl then
+        nv := '0';
+      end if;
+      hd_v <= nv; hd_lab <= nl;
       if h_v = '0' or go = '1' then
+        ql     := resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
+        hit    := nv = '1' and ql = nl;
         h_v    <= q_valid;
         h_cmd  <= q_cmd;
-        h_lab  <= resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
+        h_lab  <= ql;
         h_rel  <= q_dout(LW_C + 3);
         h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
-        h_ram  <= '1' when q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_MERGE_S
-                           or q_cmd = MC_SEND_S else '0';
+        h_hit  <= '1' when hit else '0';
+        -- port B: a store or send of a label not held; a MERGE when another label's record is held
+        h_ram  <= '1' when ((q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_SEND_S) and not hit)
+                           or (q_cmd = MC_MERGE_S and nv = '1' and not hit) else '0';
+        h_wb   <= '1' when q_cmd = MC_MERGE_S and nv = '1' and not hit else '0';
         h_merge <= '1' when q_cmd = MC_MERGE_S else '0';
       end if;
-      rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S else '0';
-      rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S else '0';
+      rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S and h_hit = '0' else '0';
+      rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S and h_hit = '0' else '0';
       if rd_a_r = '1' then
         buf_a <= rd_feat;
       end if;
       if rd_b_r = '1' then
         buf_b <= rd_feat;
       end if;
+      -- a store of the held label: the buffer takes it now (a later command than a RAM read arriving)
+      if go = '1' and h_hit = '1' and h_cmd = MC_STORE_A_S then
+        buf_a <= hd_feat;
+      end if;
+      if go = '1' and h_hit = '1' and h_cmd = MC_STORE_B_S then
+        buf_b <= hd_feat;
+      end if;
       ret_r <= go and h_rel;
       ret_lab_r <= h_rlab;
       -- stage 0: what the command will send (an if-chain: see bt_merge_features)
-      if go = '1' and h_cmd = MC_SEND_S then
+      if go = '1' and h_cmd = MC_SEND_S and h_hit = '1' then
+        s0_kind <= K_HELD;  -- the held record (unchanged in the next clock: a SEND is no MERGE)
+      elsif go = '1' and h_cmd = MC_SEND_S then
         s0_kind <= K_SEND;
       elsif go = '1' and h_cmd = MC_MERGE_SEND_S then
         s0_kind <= K_DATA;
@@ -163,15 +206,20 @@ begin
       -- stage 1: the output (a SEND's record is on the RAM's output now)
       if s0_kind = K_SEND then
         f := rd_feat;
+      elsif s0_kind = K_HELD then
+        f := hd_feat;
       else
         f := merged;
       end if;
       s1_feat   <= feat_output(f, WIDTHS_G, MAX_H_G);  -- without the x-y bias
-      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
+      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_HELD or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then
         ready_r <= '0';
         h_v <= '0';
+        h_hit <= '0';
+        h_wb <= '0';
+        hd_v <= '0';
         rd_a_r <= '0';
         rd_b_r <= '0';
         ret_r <= '0';
