@@ -68,3 +68,26 @@ def test_two_copies_meet_the_guarantee_on_the_1023_wide_netlist_with_more_headro
                                               one_copy=False)}
     for name in ("dots p4", "stacked t8 p3"):
         assert full[name]["exact"] and not full[name]["flagged"], full[name]
+
+
+def test_one_copy_feature_side_serves_the_eight_row_stack_with_little_idle():
+    """The join side writes a run of one label's groups once (a bar row: one write, not 341), and a finished
+    child is added to its master's accumulator held in a register (MC_ADD_S: one port-B read a child, not
+    three port clocks). The eight-row stack at pitch 3, where the join side writes in 341 of 342 clocks of
+    each teeth row, needed 93 clocks of line blanking (21 % idle) before both; 30 (8 %) are enough now."""
+    rows = {r["image"]: r for r in run_stress(1023, 96, ["stacked_combs"], "verilator", hblank=30)}
+    r = rows["stacked t8 p3"]
+    assert r["exact"] and not r["flagged"], r
+    # (it is near its limit here: peaks 915 of the 1007 labels and 464 of the 511 join-queue entries built,
+    # above the bounds, which hold while the unit keeps up)
+    assert r["labels"] <= r["labels_size"] and r["join"] <= r["join_size"], r
+
+
+def test_one_copy_feature_side_with_every_assertion_on_the_eight_row_stack():
+    # GHDL, 126 wide: the held record's hits, write-backs and ADD steps under the merge side's own checks;
+    # 10 clocks of line blanking (19 % idle at this width), where the build without MC_ADD_S needed 13
+    rows = run_stress(126, 60, ["stacked_combs", "dots_above_bar"], "ghdl", hblank=10)
+    for r in rows:
+        assert r["exact"] or r["flagged"], r
+    by = {r["image"]: r for r in rows}
+    assert by["stacked t8 p3"]["exact"] and not by["stacked t8 p3"]["flagged"], by["stacked t8 p3"]

@@ -130,8 +130,10 @@ package bt_core_pkg is
                                     tracked => '0', flags => FLAGS_NONE_C);
 
 
-  -- commands from bt_linked_labels to bt_merge_features / bt_merge_deferred
-  type mcmd_t is (MC_NONE_S, MC_STORE_A_S, MC_STORE_B_S, MC_MERGE_S, MC_SEND_S, MC_MERGE_SEND_S, MC_FRAME_S);
+  -- commands from bt_linked_labels to bt_merge_features / bt_merge_deferred; MC_ADD_S (the one-copy
+  -- build's only): the label's record plus buffer A, into the label (a STORE_B and a MERGE in one)
+  type mcmd_t is (MC_NONE_S, MC_STORE_A_S, MC_STORE_B_S, MC_MERGE_S, MC_SEND_S, MC_MERGE_SEND_S, MC_FRAME_S,
+                  MC_ADD_S);
   -- a command as 3 bits (the one-copy build queues its commands in a block RAM)
   function mcmd_pack(c : mcmd_t) return std_logic_vector;
   function mcmd_unpack(v : std_logic_vector(2 downto 0)) return mcmd_t;
@@ -498,6 +500,7 @@ package body bt_core_pkg is
     elsif c = MC_SEND_S then return "100";
     elsif c = MC_MERGE_SEND_S then return "101";
     elsif c = MC_FRAME_S then return "110";
+    elsif c = MC_ADD_S then return "111";
     end if;
     return "000";
   end function;
@@ -510,6 +513,7 @@ package body bt_core_pkg is
     elsif v = "100" then return MC_SEND_S;
     elsif v = "101" then return MC_MERGE_SEND_S;
     elsif v = "110" then return MC_FRAME_S;
+    elsif v = "111" then return MC_ADD_S;
     end if;
     return MC_NONE_S;
   end function;

@@ -324,6 +324,7 @@ begin
     variable acc_pend_v, acc_send_v, m_acc0_v : std_logic;
     variable acc_src_v, acc_dst_v : label_t;
     variable fwd_v : std_logic;
+    variable mop : mcmd_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -778,7 +779,9 @@ begin
         if ACC_C then
           m_acc0_v := a_acc0_q;  -- e1 is the master's word
         end if;
-        if e1.fin = '1' then
+        if ONE_COPY_G and not (e1.fin = '1' and r.prv_is_m = '1' and r.ef_last = '1') then
+          null;  -- closeGap adds the child to the master or accumulator (MC_ADD_S: no store first)
+        elsif e1.fin = '1' then
           command(MC_STORE_B_S, r.m);
         elsif ACC_C and a_acc0_q = '0' then
           command(MC_STORE_B_S, e1.prv);  -- the accumulator, merged with the child in closeGap
@@ -812,10 +815,12 @@ begin
             wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
           end if;
           if r.fm = '1' or (ACC_C and m_acc0_r = '0') then
+            -- the one-copy build adds buffer A (the child) to the target's record in one command
+            if ONE_COPY_G then mop := MC_ADD_S; else mop := MC_MERGE_S; end if;
             if r.fm = '1' then
-              command(MC_MERGE_S, r.m);       -- shrink (figure 3.6)
+              command(mop, r.m);       -- shrink (figure 3.6)
             else
-              command(MC_MERGE_S, r.em.prv);  -- into the master's accumulator
+              command(mop, r.em.prv);  -- into the master's accumulator
             end if;
             free_label(r.f);
             if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1' then

@@ -10,13 +10,19 @@
 --   SEND       read the label's record and send it out
 --   MERGE_SEND send A merged with B out
 --   FRAME      send the frame-done marker out
+--   ADD        add buffer A to the label's record (a STORE_B and a MERGE in one
+--              command: a finished child into its master or accumulator)
 -- The record of the last MERGE's label is held in a register instead of being
 -- written (the held record): a chain of merges into one target, the children
 -- of a growing master merged into its accumulator one after the other, reads
 -- and writes it there, and a store or send of that label takes it from the
 -- register. It is written back, on port B, by a MERGE into another label, and
--- dropped when its label is freed. A child merged into an accumulator then
--- takes one port-B clock (the child's read), not three.
+-- dropped when its label is freed. An ADD to the held label needs no port and
+-- may follow the child's STORE_A at once: its sum is formed in the clock after
+-- (from buffer A, loaded by then), and the commands that would see the held
+-- record before that wait a clock. A child added to an accumulator then takes
+-- two commands and one port-B clock (its read), not three and three. An ADD to
+-- another label is carried out as its STORE_B and then as a MERGE.
 -- Port B's owner is known from a register (the join side's write enable), so
 -- no decision of this clock reaches the RAM's address. Every output appears two
 -- clocks after its command is carried out, so outputs keep the order of their
@@ -88,6 +94,11 @@ architecture rtl of bt_merge_deferred is
   signal h_v, h_rel, h_ram, h_merge : std_logic := '0';
   -- the head names the held label (h_hit); the head is a MERGE that writes the held record back (h_wb)
   signal h_hit, h_wb : std_logic := '0';
+  -- the head is an ADD to the held label (h_add), an ADD to another label in its STORE_B step (h_split:
+  -- the head stays, as a MERGE); an ADD to the held record is summed in this clock (add_p)
+  signal h_add, h_split, add_p : std_logic := '0';
+  signal fin : std_logic;  -- the head is done (carried out, and no step of an ADD is left)
+  signal add_v : std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
   -- the held record (the last MERGE's result, not in the RAM) and its label
   signal hd_v : std_logic := '0';
   signal hd_lab : label_t := (others => '0');
@@ -121,17 +132,21 @@ begin
               Out_Valid => q_valid, Out_Data => q_dout, Out_Pop => q_pop, Level => q_level);
 
   q_cmd <= mcmd_unpack(q_dout(2 downto 0));
-  q_pop <= q_valid and (not h_v or go);
+  q_pop <= q_valid and (not h_v or fin);
 
   -- the head is carried out when it needs no port or finds port B free; a MERGE not in the clock
   -- after a store's read from the RAM (its buffer is loaded at the end of that clock)
+  -- (a MERGE, or a read of the held record, not while an ADD's sum is formed)
   go <= '1' when h_v = '1' and (h_ram = '0' or J_WrEn = '0')
-                 and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1')) else '0';
+                 and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1' or add_p = '1'))
+                 and not (add_p = '1' and h_hit = '1' and h_add = '0') else '0';
+  fin <= go and not h_split;
 
   merged   <= feat_trim(feat_merge(buf_a, buf_b), WIDTHS_G);
   merged_v <= feat_pack(merged, WIDTHS_G)(FB_C - 1 downto 0);
   rd_feat  <= feat_unpack(B_Rd, WIDTHS_G);
   hd_feat  <= feat_unpack(hd_rec, WIDTHS_G);
+  add_v    <= feat_pack(feat_trim(feat_merge(buf_a, hd_feat), WIDTHS_G), WIDTHS_G)(FB_C - 1 downto 0);
 
   -- port B: the join side's write, else the held record's write-back or the head's label (read while
   -- it waits: the label is finished, the join side reads only growing ones)
@@ -151,15 +166,27 @@ begin
       -- the held record: a MERGE's result stays in the register (the last one is written back first,
       -- h_wb); a label freed beside a command carried out is not held any more (its record is dead)
       nv := hd_v; nl := hd_lab;
+      if add_p = '1' then
+        hd_rec <= add_v;  -- (no MERGE goes in this clock)
+      end if;
       if go = '1' and h_merge = '1' then
         nv := '1'; nl := h_lab;
         hd_rec <= merged_v;
       end if;
-      if go = '1' and h_rel = '1' and h_rlab = nl then
+      add_p <= go and h_add;
+      if fin = '1' and h_rel = '1' and h_rlab = nl then
         nv := '0';
       end if;
       hd_v <= nv; hd_lab <= nl;
-      if h_v = '0' or go = '1' then
+      if go = '1' and h_split = '1' then
+        -- an ADD to a label not held: its STORE_B is carried out, its MERGE is next
+        h_split <= '0';
+        h_cmd   <= MC_MERGE_S;
+        h_merge <= '1';
+        h_hit   <= '0';
+        h_ram   <= nv;
+        h_wb    <= nv;
+      elsif h_v = '0' or fin = '1' then
         ql     := resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
         hit    := nv = '1' and ql = nl;
         h_v    <= q_valid;
@@ -168,11 +195,18 @@ begin
         h_rel  <= q_dout(LW_C + 3);
         h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
         h_hit  <= '1' when hit else '0';
-        -- port B: a store or send of a label not held; a MERGE when another label's record is held
-        h_ram  <= '1' when ((q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_SEND_S) and not hit)
+        -- port B: a store or send of a label not held (an ADD's STORE_B step too); a MERGE when another
+        -- label's record is held
+        h_ram  <= '1' when ((q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_SEND_S
+                             or q_cmd = MC_ADD_S) and not hit)
                            or (q_cmd = MC_MERGE_S and nv = '1' and not hit) else '0';
         h_wb   <= '1' when q_cmd = MC_MERGE_S and nv = '1' and not hit else '0';
         h_merge <= '1' when q_cmd = MC_MERGE_S else '0';
+        h_add   <= '1' when q_cmd = MC_ADD_S and hit else '0';
+        h_split <= '1' when q_cmd = MC_ADD_S and not hit else '0';
+        if q_cmd = MC_ADD_S and not hit then
+          h_cmd <= MC_STORE_B_S;
+        end if;
       end if;
       rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S and h_hit = '0' else '0';
       rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S and h_hit = '0' else '0';
@@ -189,7 +223,7 @@ begin
       if go = '1' and h_hit = '1' and h_cmd = MC_STORE_B_S then
         buf_b <= hd_feat;
       end if;
-      ret_r <= go and h_rel;
+      ret_r <= fin and h_rel;
       ret_lab_r <= h_rlab;
       -- stage 0: what the command will send (an if-chain: see bt_merge_features)
       if go = '1' and h_cmd = MC_SEND_S and h_hit = '1' then
@@ -219,6 +253,9 @@ begin
         h_v <= '0';
         h_hit <= '0';
         h_wb <= '0';
+        h_add <= '0';
+        h_split <= '0';
+        add_p <= '0';
         hd_v <= '0';
         rd_a_r <= '0';
         rd_b_r <= '0';
@@ -270,7 +307,7 @@ begin
             severity failure;
           queued(l) := queued(l) + 1;
         end if;
-        if go = '1' and h_cmd /= MC_NONE_S and h_cmd /= MC_FRAME_S then
+        if fin = '1' and h_cmd /= MC_NONE_S and h_cmd /= MC_FRAME_S then
           queued(to_integer(h_lab)) := queued(to_integer(h_lab)) - 1;
         end if;
         if ret_r = '1' then
