@@ -10,7 +10,7 @@ import math
 
 import pytest
 from blobtrack.rtl.ghdl import join_bound, labels_bound
-from blobtrack.verify.stress import FAMILIES, guarantee_hblank, run_stress
+from blobtrack.verify.stress import FAMILIES, board_hblank, guarantee_hblank, run_stress
 
 C_J = 4.9  # clocks per join of a singleton into a set (docs/pl/core.md)
 SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text")
@@ -46,6 +46,25 @@ def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
         assert r["exact"] and not r["flagged"], r
         # and within the bounds the default build is sized by
         assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
+
+
+# issue 28: what the default build serves at the ZedBoard's timing (15 % idle, 61 clocks of blanking at 1023
+# wide); the rest waits for the new equivalence unit (docs/pl/equivalence.md), with the idle each needs
+NOT_YET_AT_BOARD_TIMING = {"stacked t1 p3": 69, "stacked t1 p6": 43, "stacked t2 p3": 59, "stacked t2 p6": 22,
+                           "dots p3": 32}
+
+
+def test_at_the_zedboard_timing_every_family_is_exact_but_those_the_equivalence_unit_limits():
+    hb = board_hblank(1023)
+    assert hb == 61  # ceil(0.15 * 341 / 0.85)
+    rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
+    for r in rows:
+        assert r["exact"] or r["flagged"], r
+        if r["image"] in NOT_YET_AT_BOARD_TIMING:
+            assert r["flagged"], r  # when this fails, the guarantee moved: update the docs and this list
+        else:
+            # among them the eight-row stack at pitch 3, since the feature side's step 1 (it needed 21 %)
+            assert r["exact"] and not r["flagged"], r
 
 
 def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():

@@ -116,12 +116,26 @@ FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
 # is followed by at least B * IDLE / (1 - IDLE) idle clocks (a fraction IDLE of the clocks idle). The stack
 # of one-row combs at pitch 3 sets it; no unit that does one operation at a time can serve it at full load.
 GUARANTEE_IDLE = 0.70
+# The ZedBoard's own timing (issue 28): an 85 MHz CameraLink camera into the 100 MHz core leaves 15 % of the
+# clocks idle, ceil(0.15 B / 0.85) clocks of blanking after a row of B beats (61 at 1023 wide).
+BOARD_IDLE = 0.15
+
+
+def idle_hblank(width: int, idle: float) -> int:
+    """Line blanking (clocks) that leaves a fraction `idle` of the clocks idle for rows of `width` pixels
+    (3 a beat)."""
+    beats = runs_bound(width)  # a beat of 3 pixels; as many beats as a line can hold runs
+    return math.ceil(beats * idle / (1 - idle) - 1e-9)
 
 
 def guarantee_hblank(width: int) -> int:
     """Line blanking (clocks) of the throughput guarantee for rows of `width` pixels (3 a beat)."""
-    beats = runs_bound(width)  # a beat of 3 pixels; as many beats as a line can hold runs
-    return math.ceil(beats * GUARANTEE_IDLE / (1 - GUARANTEE_IDLE) - 1e-9)
+    return idle_hblank(width, GUARANTEE_IDLE)
+
+
+def board_hblank(width: int) -> int:
+    """Line blanking (clocks) of the ZedBoard's timing (15 % idle: 85 MHz camera, 100 MHz core)."""
+    return idle_hblank(width, BOARD_IDLE)
 
 
 def bounds(w: int) -> dict[str, int]:
@@ -205,15 +219,18 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
               help="Clocks of line blanking (default 1: full load).")
 @click.option("--guarantee", is_flag=True,
               help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle).")
+@click.option("--zedboard", is_flag=True,
+              help=f"Line blanking of the ZedBoard's timing ({BOARD_IDLE:.0%} of the clocks idle: an 85 MHz "
+                   "camera into the 100 MHz core).")
 def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels, join_depth, ds_rd_reg,
-               one_copy, hblank, guarantee) -> None:
-    """Structured worst cases at full load (or with --hblank / --guarantee): peak queue occupancies against
-    the build's sizes and the bounds of docs/pl/core.md."""
-    if guarantee and hblank is not None:
-        raise click.UsageError("--guarantee and --hblank exclude each other")
+               one_copy, hblank, guarantee, zedboard) -> None:
+    """Structured worst cases at full load (or with --hblank / --guarantee / --zedboard): peak queue
+    occupancies against the build's sizes and the bounds of docs/pl/core.md."""
+    if sum([guarantee, zedboard, hblank is not None]) > 1:
+        raise click.UsageError("--guarantee, --zedboard and --hblank exclude each other")
     if one_copy and not ds_rd_reg:
         raise click.UsageError("--one-copy needs --ds-rd-reg (the thesis timing builds two copies)")
-    hb = guarantee_hblank(width) if guarantee else (hblank or 1)
+    hb = guarantee_hblank(width) if guarantee else board_hblank(width) if zedboard else (hblank or 1)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
                       join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb, one_copy=one_copy)
     b = bounds(width)

@@ -15,14 +15,19 @@
 -- The record of the last MERGE's label is held in a register instead of being
 -- written (the held record): a chain of merges into one target, the children
 -- of a growing master merged into its accumulator one after the other, reads
--- and writes it there, and a store or send of that label takes it from the
--- register. It is written back, on port B, by a MERGE into another label, and
--- dropped when its label is freed. An ADD to the held label needs no port and
--- may follow the child's STORE_A at once: its sum is formed in the clock after
--- (from buffer A, loaded by then), and the commands that would see the held
--- record before that wait a clock. A child added to an accumulator then takes
--- two commands and one port-B clock (its read), not three and three. An ADD to
--- another label is carried out as its STORE_B and then as a MERGE.
+-- and writes it there. A STORE_B or ADD of that label takes it from the
+-- register; a STORE_A or SEND of it (rare) writes it back first and then reads
+-- the RAM, so buffer A and the output have one source each. It is written back,
+-- on port B, by a MERGE into another label, and dropped when its label is
+-- freed. An ADD to the held label needs no port and may follow the child's
+-- STORE_A at once: it copies the held record to buffer B, and its sum (the one
+-- adder's, A plus B) is formed in the clock after, when buffer A is loaded; the
+-- commands that would see the held record before that (a MERGE, a command on
+-- the held label, a write-back) wait a clock. A child added to an accumulator
+-- then takes two commands and one port-B clock (its read), not three and three.
+-- An ADD to another label is carried out as its STORE_B and then as a MERGE.
+-- The queue's next entry and its head wait in registers, so that the head's
+-- decode (its label against the held one) starts from flip-flops.
 -- Port B's owner is known from a register (the join side's write enable), so
 -- no decision of this clock reaches the RAM's address. Every output appears two
 -- clocks after its command is carried out, so outputs keep the order of their
@@ -84,21 +89,29 @@ architecture rtl of bt_merge_deferred is
   constant FB_C : positive := feat_bits(WIDTHS_G);
   constant LW_C : positive := bits_for(LABELS_G);
   constant QW_C : positive := 3 + 2 * LW_C + 1;  -- command, label, freed flag, freed label
-  type kind_t is (K_NONE, K_SEND, K_HELD, K_DATA, K_FRAME);
+  type kind_t is (K_NONE, K_SEND, K_DATA, K_FRAME);
 
   signal q_push, q_full, q_valid, q_pop : std_logic;
   signal q_din, q_dout : std_logic_vector(QW_C - 1 downto 0);
   signal q_level : unsigned(15 downto 0);
-  -- the queue's head waits in registers (the decision then starts from flip-flops, not from the
-  -- queue's block-RAM output), with what it needs decoded
+  -- the queue's next entry waits in registers (p_*), so that the head's decode (which compares its label
+  -- with the held one) starts from flip-flops, not from the queue's block-RAM output; the head waits in
+  -- registers too, with what it needs decoded
+  signal p_v, p_rel : std_logic := '0';
+  signal p_cmd : mcmd_t := MC_NONE_S;
+  signal p_lab, p_rlab : label_t := (others => '0');
+  signal take, p_free : std_logic;  -- the head takes the next entry; the entry register is refilled
   signal h_v, h_rel, h_ram, h_merge : std_logic := '0';
   -- the head names the held label (h_hit); the head is a MERGE that writes the held record back (h_wb)
   signal h_hit, h_wb : std_logic := '0';
   -- the head is an ADD to the held label (h_add), an ADD to another label in its STORE_B step (h_split:
   -- the head stays, as a MERGE); an ADD to the held record is summed in this clock (add_p)
   signal h_add, h_split, add_p : std_logic := '0';
+  -- the head is a STORE_A or SEND of the held label: the held record is written back first (the step
+  -- that clears h_flush), then read as from any label (the buffer A and output paths need no second
+  -- source: these are rare; STORE_B and ADD of the held label, the common ones, take it directly)
+  signal h_flush : std_logic := '0';
   signal fin : std_logic;  -- the head is done (carried out, and no step of an ADD is left)
-  signal add_v : std_logic_vector(feat_bits(WIDTHS_G) - 1 downto 0);
   -- the held record (the last MERGE's result, not in the RAM) and its label
   signal hd_v : std_logic := '0';
   signal hd_lab : label_t := (others => '0');
@@ -132,21 +145,22 @@ begin
               Out_Valid => q_valid, Out_Data => q_dout, Out_Pop => q_pop, Level => q_level);
 
   q_cmd <= mcmd_unpack(q_dout(2 downto 0));
-  q_pop <= q_valid and (not h_v or fin);
+  take   <= not h_v or fin;
+  p_free <= not p_v or take;
+  q_pop  <= q_valid and p_free;
 
   -- the head is carried out when it needs no port or finds port B free; a MERGE not in the clock
   -- after a store's read from the RAM (its buffer is loaded at the end of that clock)
   -- (a MERGE, or a read of the held record, not while an ADD's sum is formed)
   go <= '1' when h_v = '1' and (h_ram = '0' or J_WrEn = '0')
                  and not (h_merge = '1' and (rd_a_r = '1' or rd_b_r = '1' or add_p = '1'))
-                 and not (add_p = '1' and h_hit = '1' and h_add = '0') else '0';
-  fin <= go and not h_split;
+                 and not (add_p = '1' and (h_hit = '1' or h_wb = '1')) else '0';
+  fin <= go and not h_split and not h_flush;
 
   merged   <= feat_trim(feat_merge(buf_a, buf_b), WIDTHS_G);
   merged_v <= feat_pack(merged, WIDTHS_G)(FB_C - 1 downto 0);
   rd_feat  <= feat_unpack(B_Rd, WIDTHS_G);
   hd_feat  <= feat_unpack(hd_rec, WIDTHS_G);
-  add_v    <= feat_pack(feat_trim(feat_merge(buf_a, hd_feat), WIDTHS_G), WIDTHS_G)(FB_C - 1 downto 0);
 
   -- port B: the join side's write, else the held record's write-back or the head's label (read while
   -- it waits: the label is finished, the join side reads only growing ones)
@@ -158,7 +172,7 @@ begin
   p_reg : process (Clk)
     variable f : feat_t;
     variable nv : std_logic;   -- the held record after this clock: valid, label
-    variable nl, ql : label_t;
+    variable nl : label_t;
     variable hit : boolean;
   begin
     if rising_edge(Clk) then
@@ -167,7 +181,7 @@ begin
       -- h_wb); a label freed beside a command carried out is not held any more (its record is dead)
       nv := hd_v; nl := hd_lab;
       if add_p = '1' then
-        hd_rec <= add_v;  -- (no MERGE goes in this clock)
+        hd_rec <= merged_v;  -- buffer A plus the held record, copied to buffer B by the ADD (no MERGE now)
       end if;
       if go = '1' and h_merge = '1' then
         nv := '1'; nl := h_lab;
@@ -177,8 +191,16 @@ begin
       if fin = '1' and h_rel = '1' and h_rlab = nl then
         nv := '0';
       end if;
+      if go = '1' and h_flush = '1' then
+        nv := '0';  -- written back now: not held any more
+      end if;
       hd_v <= nv; hd_lab <= nl;
-      if go = '1' and h_split = '1' then
+      if go = '1' and h_flush = '1' then
+        -- the held record is written back: the command reads it from the RAM next
+        h_flush <= '0';
+        h_wb    <= '0';
+        h_hit   <= '0';
+      elsif go = '1' and h_split = '1' then
         -- an ADD to a label not held: its STORE_B is carried out, its MERGE is next
         h_split <= '0';
         h_cmd   <= MC_MERGE_S;
@@ -186,29 +208,39 @@ begin
         h_hit   <= '0';
         h_ram   <= nv;
         h_wb    <= nv;
-      elsif h_v = '0' or fin = '1' then
-        ql     := resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
-        hit    := nv = '1' and ql = nl;
-        h_v    <= q_valid;
-        h_cmd  <= q_cmd;
-        h_lab  <= ql;
-        h_rel  <= q_dout(LW_C + 3);
-        h_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
+      elsif take = '1' then
+        hit    := nv = '1' and p_lab = nl;
+        h_v    <= p_v;
+        h_cmd  <= p_cmd;
+        h_lab  <= p_lab;
+        h_rel  <= p_rel;
+        h_rlab <= p_rlab;
         h_hit  <= '1' when hit else '0';
         -- port B: a store or send of a label not held (an ADD's STORE_B step too); a MERGE when another
         -- label's record is held
-        h_ram  <= '1' when ((q_cmd = MC_STORE_A_S or q_cmd = MC_STORE_B_S or q_cmd = MC_SEND_S
-                             or q_cmd = MC_ADD_S) and not hit)
-                           or (q_cmd = MC_MERGE_S and nv = '1' and not hit) else '0';
-        h_wb   <= '1' when q_cmd = MC_MERGE_S and nv = '1' and not hit else '0';
-        h_merge <= '1' when q_cmd = MC_MERGE_S else '0';
-        h_add   <= '1' when q_cmd = MC_ADD_S and hit else '0';
-        h_split <= '1' when q_cmd = MC_ADD_S and not hit else '0';
-        if q_cmd = MC_ADD_S and not hit then
+        h_ram  <= '1' when ((p_cmd = MC_STORE_A_S or p_cmd = MC_STORE_B_S or p_cmd = MC_SEND_S
+                             or p_cmd = MC_ADD_S) and not hit)
+                           or (p_cmd = MC_MERGE_S and nv = '1' and not hit) else '0';
+        h_wb   <= '1' when p_cmd = MC_MERGE_S and nv = '1' and not hit else '0';
+        h_merge <= '1' when p_cmd = MC_MERGE_S else '0';
+        h_add   <= '1' when p_cmd = MC_ADD_S and hit else '0';
+        h_split <= '1' when p_cmd = MC_ADD_S and not hit else '0';
+        h_flush <= '0';
+        if (p_cmd = MC_STORE_A_S or p_cmd = MC_SEND_S) and hit then
+          h_flush <= '1'; h_wb <= '1'; h_ram <= '1'; h_hit <= '0';
+        end if;
+        if p_cmd = MC_ADD_S and not hit then
           h_cmd <= MC_STORE_B_S;
         end if;
       end if;
-      rd_a_r <= '1' when go = '1' and h_cmd = MC_STORE_A_S and h_hit = '0' else '0';
+      if p_free = '1' then
+        p_v    <= q_valid;
+        p_cmd  <= q_cmd;
+        p_lab  <= resize(unsigned(q_dout(LW_C + 2 downto 3)), 16);
+        p_rel  <= q_dout(LW_C + 3);
+        p_rlab <= resize(unsigned(q_dout(2 * LW_C + 3 downto LW_C + 4)), 16);
+      end if;
+      rd_a_r <= '1' when fin = '1' and h_cmd = MC_STORE_A_S else '0';
       rd_b_r <= '1' when go = '1' and h_cmd = MC_STORE_B_S and h_hit = '0' else '0';
       if rd_a_r = '1' then
         buf_a <= rd_feat;
@@ -216,19 +248,15 @@ begin
       if rd_b_r = '1' then
         buf_b <= rd_feat;
       end if;
-      -- a store of the held label: the buffer takes it now (a later command than a RAM read arriving)
-      if go = '1' and h_hit = '1' and h_cmd = MC_STORE_A_S then
-        buf_a <= hd_feat;
-      end if;
-      if go = '1' and h_hit = '1' and h_cmd = MC_STORE_B_S then
-        buf_b <= hd_feat;
+      -- a store of the held label into B (or an ADD's copy): the buffer takes it now (a later command than
+      -- a RAM read arriving)
+      if go = '1' and h_hit = '1' and (h_cmd = MC_STORE_B_S or h_cmd = MC_ADD_S) then
+        buf_b <= hd_feat;  -- (an ADD's sum uses the one adder: A plus B, B undefined after the ADD)
       end if;
       ret_r <= fin and h_rel;
       ret_lab_r <= h_rlab;
       -- stage 0: what the command will send (an if-chain: see bt_merge_features)
-      if go = '1' and h_cmd = MC_SEND_S and h_hit = '1' then
-        s0_kind <= K_HELD;  -- the held record (unchanged in the next clock: a SEND is no MERGE)
-      elsif go = '1' and h_cmd = MC_SEND_S then
+      if fin = '1' and h_cmd = MC_SEND_S then
         s0_kind <= K_SEND;
       elsif go = '1' and h_cmd = MC_MERGE_SEND_S then
         s0_kind <= K_DATA;
@@ -240,21 +268,21 @@ begin
       -- stage 1: the output (a SEND's record is on the RAM's output now)
       if s0_kind = K_SEND then
         f := rd_feat;
-      elsif s0_kind = K_HELD then
-        f := hd_feat;
       else
         f := merged;
       end if;
       s1_feat   <= feat_output(f, WIDTHS_G, MAX_H_G);  -- without the x-y bias
-      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_HELD or s0_kind = K_DATA else '0';
+      s1_region <= '1' when s0_kind = K_SEND or s0_kind = K_DATA else '0';
       s1_frame  <= '1' when s0_kind = K_FRAME else '0';
       if Rst = '1' then
         ready_r <= '0';
         h_v <= '0';
+        p_v <= '0';
         h_hit <= '0';
         h_wb <= '0';
         h_add <= '0';
         h_split <= '0';
+        h_flush <= '0';
         add_p <= '0';
         hd_v <= '0';
         rd_a_r <= '0';
