@@ -160,12 +160,19 @@ begin
       n_exp := n_exp + 1;
     end procedure;
 
-    -- the next clock (falling edge), and the outputs of the one before against the model's list (they
-    -- are registers: each stands for one clock)
+    -- the next clock (falling edge): the outputs of the one before against the model's list (they are
+    -- registers: each stands for one clock), and a label bt_merge_deferred returned to the pool
     procedure tick is
       variable e : exp_t;
+      variable r : natural;
     begin
       wait until falling_edge(clk);
+      if ret_push = '1' then
+        r := to_integer(ret_label);
+        assert st(r) = L_FREED report "bt_tb_merge_deferred: label " & integer'image(r)
+                                      & " returned to the pool, not freed" severity failure;
+        st(r) := L_FREE; in_pool(r) := '1';
+      end if;
       assert not (o_region = '1' and o_frame = '1') report "region and frame marker at once" severity failure;
       if o_region = '1' or o_frame = '1' then
         assert n_got < n_exp report "bt_tb_merge_deferred: an output the model did not expect" severity failure;
@@ -193,14 +200,7 @@ begin
     rst <= '0';
     loop
       tick;
-      -- labels back from bt_merge_deferred (the clock edge just passed)
       mc_cmd <= MC_NONE_S; mc_rel <= '0'; pool_pop <= '0'; j_wren <= '0';
-      if ret_push = '1' then
-        l := to_integer(ret_label);
-        assert st(l) = L_FREED report "bt_tb_merge_deferred: label " & integer'image(l)
-                                      & " returned to the pool, not freed" severity failure;
-        st(l) := L_FREE; in_pool(l) := '1';
-      end if;
       exit when issued >= N_CMDS;
       -- the pool: a free label starts to grow
       if pct(20) then
@@ -276,15 +276,8 @@ begin
       end if;
     end loop;
     -- drain: wait for the queue to empty, then send every finished label and read every growing one
-    tick;
-    mc_cmd <= MC_NONE_S; mc_rel <= '0'; pool_pop <= '0'; j_wren <= '0';
     for i in 1 to 4 * DEPTH loop
       tick;
-      if ret_push = '1' then
-        l := to_integer(ret_label);
-        assert st(l) = L_FREED report "bt_tb_merge_deferred: a label returned, not freed" severity failure;
-        st(l) := L_FREE; in_pool(l) := '1';
-      end if;
     end loop;
     for j in 1 to LABELS loop
       if st(j) = L_FINISHED then

@@ -192,11 +192,8 @@ begin
         nv := '0';
       end if;
       if go = '1' and h_flush = '1' then
-        nv := '0';  -- written back now: not held any more
-      end if;
-      hd_v <= nv; hd_lab <= nl;
-      if go = '1' and h_flush = '1' then
-        -- the held record is written back: the command reads it from the RAM next
+        -- the held record is written back (not held any more): the command reads it from the RAM next
+        nv := '0';
         h_flush <= '0';
         h_wb    <= '0';
         h_hit   <= '0';
@@ -233,6 +230,7 @@ begin
           h_cmd <= MC_STORE_B_S;
         end if;
       end if;
+      hd_v <= nv; hd_lab <= nl;
       if p_free = '1' then
         p_v    <= q_valid;
         p_cmd  <= q_cmd;
