@@ -3,7 +3,7 @@
 record), sized by the worst-case
 bounds: at full load every frame is exact or flagged, never silently wrong, and every family but the
 dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
-docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every ~4.9 clocks);
+docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every 2 clocks);
 and the throughput guarantee: with its line blanking every family is exact, within the bounds, and
 65 % idle clocks instead of 70 % are not enough for its worst family."""
 import math
@@ -12,8 +12,9 @@ import pytest
 from blobtrack.rtl.ghdl import join_bound, labels_bound
 from blobtrack.verify.stress import FAMILIES, board_hblank, guarantee_hblank, run_stress
 
-C_J = 4.9  # clocks per join of a singleton into a set (docs/pl/core.md)
-SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text")
+C_J = 2.0  # clocks per join of a singleton into a set in a chain: fastJoin + fastLink (docs/pl/core.md; 4.9 before)
+# the dot fields since the fifteenth session (streamed one-label finishes; they needed 32 % and 9 % idle)
+SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text", "dots_above_bar")
 
 
 def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netlist():
@@ -32,10 +33,6 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
             assert r["join"] <= join_bound(1023) and r["labels"] <= labels_bound(1023)
     by = {r["image"]: r for r in rows}
     assert by["stacked t1 p3"]["flagged"]  # needs the guarantee's idle clocks
-    # the one-copy build's merge side waits for clocks without a join-side write: a pitch-4 dot field
-    # (a write nearly every clock) is flagged at full load, exact with 9 % idle clocks (the two-copy
-    # build is exact there: tests/rtl/test_feature_copies.py)
-    assert by["dots p4"]["flagged"]
 
 
 def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
@@ -50,8 +47,8 @@ def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
 
 # issue 28: what the default build serves at the ZedBoard's timing (15 % idle, 61 clocks of blanking at 1023
 # wide); the rest waits for the new equivalence unit (docs/pl/equivalence.md), with the idle each needs
-NOT_YET_AT_BOARD_TIMING = {"stacked t1 p3": 69, "stacked t1 p6": 43, "stacked t2 p3": 59, "stacked t2 p6": 22,
-                           "dots p3": 32}
+# (the pitch-3 dot field, 32 % before the fifteenth session's streamed finishes, is exact at full load now)
+NOT_YET_AT_BOARD_TIMING = {"stacked t1 p3": 69, "stacked t1 p6": 43, "stacked t2 p3": 59, "stacked t2 p6": 22}
 
 
 def test_at_the_zedboard_timing_every_family_is_exact_but_those_the_equivalence_unit_limits():
@@ -76,6 +73,19 @@ def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():
 def test_the_rtl_with_its_assertions_is_exact_or_flagged_on_every_family():
     rows = run_stress(126, 40, list(FAMILIES), "ghdl")
     assert all(r["exact"] or r["flagged"] for r in rows), [r for r in rows if not (r["exact"] or r["flagged"])]
+
+
+def test_streamed_finishes_serve_the_dot_fields_at_full_load_with_every_assertion():
+    """A region of one label finishes in one clock when the next finished label's word was read beside the
+    last one's (its word is current: a SEND writes none), and a new label's notice is written beside it; a
+    finished label that is not such a region issues its store into buffer A first and is checked again.
+    The dot fields (a one-label region to finish every two or three pixels while the next row's notices
+    arrive) needed 32 % (pitch 3) and 9 % (pitch 4) idle clocks at 1023 wide before; both were flagged
+    here. GHDL: the disjoint-set invariants and the merge side's checks on every clock."""
+    rows = run_stress(126, 48, ["dots_above_bar"], "ghdl")
+    assert [r["image"] for r in rows] == ["dots p3", "dots p4"]
+    for r in rows:
+        assert r["exact"] and not r["flagged"], r
 
 
 def test_the_rtl_with_its_assertions_meets_the_guarantee_at_126_wide():

@@ -100,6 +100,7 @@ architecture rtl of bt_core is
   signal jq_push, jq_valid, jq_pop, jq_full : std_logic;
   signal jq_din, jq_dout : std_logic_vector(31 downto 0);
   signal jq_level : unsigned(15 downto 0);
+  signal jq_push_join : std_logic;  -- a join (not a new label's notice) enters the join queue
   signal fq_push, fq_valid, fq_pop, fq_full : std_logic;
   signal fq_label_in : label_t;
   signal fq_dout : std_logic_vector(LW_C - 1 downto 0);
@@ -192,11 +193,13 @@ begin
               In_Data => fq_din, In_Full => fq_full,
               Out_Valid => fq_valid, Out_Data => fq_dout, Out_Pop => fq_pop, Level => fq_level);
 
+  jq_push_join <= '1' when jq_push = '1' and unsigned(jq_din(15 downto 0)) /= 0 else '0';
+
   u_linked : entity work.bt_linked_labels
     generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G, MONITOR_G => MONITOR_G,
                  ONE_COPY_G => ONE_COPY_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
-              Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
+              Jq_PushJoin => jq_push_join, Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
               Mc_Cmd => mc_cmd, Mc_Label => mc_label, Mc_Rel => mc_rel, Mc_RelLabel => mc_rellabel,
               Mc_Ready => mc_ready, Ret_Push => ret_push, Ret_Label => ret_label,

@@ -48,6 +48,10 @@ entity bt_linked_labels is
     Jq_Valid   : in  std_logic;
     Jq_Data    : in  std_logic_vector(31 downto 0);
     Jq_Pop     : out std_logic;
+    -- a join (b /= 0, not a notice) is pushed into the join queue in this clock: the unit counts the
+    -- joins in the queue, so that a notice is written beside a finished label only when no join waits
+    -- behind it (a join queued before a label finished must be carried out before its finish)
+    Jq_PushJoin : in std_logic;
     -- finished queue: a finished label, or 0 for a frame's end marker
     Fq_Valid   : in  std_logic;
     Fq_Label   : in  label_t;
@@ -181,6 +185,25 @@ architecture rtl of bt_linked_labels is
     ef_last    : std_logic;   -- ef.nxt = 0: ... and is the last element
     jh_new     : std_logic;   -- the join-queue head is a new-label notice (b = 0)
     fh_end     : std_logic;   -- the finished-queue head is a frame's end marker (0)
+    fh2_v      : std_logic;   -- the finished queue's entry behind the head (its next read)
+    fh2_l      : label_t;
+    fh2_end    : std_logic;
+    sp         : std_logic;   -- the head's word was read in the last clock (a streamed finish)
+    st_def     : std_logic;   -- a streamed finish: its store into buffer A is not issued yet
+    jh2_v      : std_logic;   -- the join queue's entry behind the head
+    jh2_d      : std_logic_vector(31 downto 0);
+    jh2_new    : std_logic;
+    -- a chain of singletons joined into one set (fastJoin): the set's master and its word as written,
+    -- its first child and that child's next element; the label fastJoin links in fastLink
+    hj         : std_logic;   -- checkMasterFlags joined a singleton (B) into a set with children (A)
+    hm, hc, hcn : label_t;
+    hw         : word_t;
+    fj_b       : label_t;
+    spj        : std_logic;   -- fastJoin read the next join's second label (its word for fastJoin)
+    sp2        : std_logic;   -- closeGap read the next finished label's word (port B) for a chain
+    pb         : std_logic;   -- closeGap finds the previous element's word in the port-B register
+    nd         : std_logic;   -- en is the next element's word, not yet written (a chain goes on)
+    enk        : std_logic;   -- checkMasterFin keeps en (checkFinished wrote it back, read nothing)
     fast_join  : std_logic;   -- two masters, the one to join (B) alone, the kept one (A) with a child
                               -- whose word was read beside the hold (see checkMasters)
   end record;
@@ -191,7 +214,11 @@ architecture rtl of bt_linked_labels is
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
-    jh_new => '0', fh_end => '0', fast_join => '0');
+    jh_new => '0', fh_end => '0', fh2_v => '0', fh2_l => (others => '0'), fh2_end => '0', sp => '0',
+    st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', hj => '0', hm => (others => '0'),
+    hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, fj_b => (others => '0'), spj => '0',
+    sp2 => '0', pb => '0', nd => '0', enk => '0',
+    fast_join => '0');
   -- the registers keep a label's LW_C bits only: every label is below 2^LW_C, and without this
   -- synthesis keeps the upper bits as flip-flops (fed by multiplexers it cannot prove constant) and
   -- every label compare and multiplexer at their full 16 bits
@@ -213,7 +240,8 @@ architecture rtl of bt_linked_labels is
     t.ja := lt(v.ja); t.jb := lt(v.jb); t.f := lt(v.f); t.ma := lt(v.ma); t.mb := lt(v.mb);
     t.ea := wt(v.ea); t.eb := wt(v.eb); t.ef := wt(v.ef); t.em := wt(v.em); t.en := wt(v.en);
     t.m := lt(v.m); t.c := lt(v.c); t.new_master := lt(v.new_master); t.buf_child := lt(v.buf_child);
-    t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
+    t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.fh2_l := lt(v.fh2_l);
+    t.hm := lt(v.hm); t.hc := lt(v.hc); t.hcn := lt(v.hcn); t.hw := wt(v.hw); t.fj_b := lt(v.fj_b); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
     t.pend_lab := lt(v.pend_lab);
     return t;
   end function;
@@ -231,6 +259,9 @@ architecture rtl of bt_linked_labels is
   -- the masters compared in the wait clock, with the labels the read was issued for (checkMasters:
   -- one subset already, each label its own master; checkFinished: the finished label is a master)
   signal same_m_q, a_mja_q, b_mjb_q, a_mf_q, b_mf_q : std_logic := '0';
+  -- the label port A was given in the last clock: the word on its output is that label's (a_mf_q
+  -- compares the word's master with it; a streamed finish's read is issued before the label is r.f)
+  signal aa_i, ra_r : label_t := (others => '0');
   -- with the read register, a finished child that leaves its subset while the master still grows
   -- becomes the master's accumulator (the master's previous field, otherwise 0, points to it; later
   -- such children are merged into it; it is merged into the master when that finishes), instead of
@@ -247,6 +278,9 @@ architecture rtl of bt_linked_labels is
   -- ONE_COPY_G: the queue heads, valid and the command queue with room (registered: Mc_Ready stays
   -- off the dispatch's paths)
   signal jh_ok_r, jh_ok_n, fh_ok_r, fh_ok_n : std_logic := '0';
+  -- the joins in the join queue (pushed, not yet in the head registers), and that count is 0
+  signal jc_r, jc_n : unsigned(15 downto 0) := (others => '0');
+  signal jz_r, jz_n : std_logic := '1';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -255,6 +289,14 @@ architecture rtl of bt_linked_labels is
     return '0';
   end function;
   constant WAIT_C : std_logic := wait_flag;  -- a read is followed by a wait clock
+  -- streamed one-label finishes (with the read register): while a finished label's word is on its
+  -- way, the next finished label's word is read too; when the first is a region of one label (a SEND,
+  -- which writes no word) the second is checked in the next clock, one finish a clock
+  constant STREAM_C : boolean := DS_RD_REG_G;
+  -- a chain of finished children removed in list order from the tail takes two clocks a child
+  -- (checkFinished: its store; closeGap: its ADD and the write of the previous element, whose word was
+  -- read in the closeGap before): the one-copy build (its ADD needs no STORE_B first)
+  constant FASTREM_C : boolean := STREAM_C and ONE_COPY_G;
 
   signal a_addr, b_addr : natural range 0 to LABELS_G;
   signal a_we, b_we     : std_logic;
@@ -325,6 +367,13 @@ begin
     variable acc_src_v, acc_dst_v : label_t;
     variable fwd_v : std_logic;
     variable mop : mcmd_t;
+    variable fq_take, jq_take : std_logic;
+    variable nb : label_t;
+    variable nw : word_t;
+    variable jc : unsigned(15 downto 0);
+    variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
+    variable cont : std_logic;
+    variable na : label_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -368,7 +417,7 @@ begin
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
+            if Jq_Valid = '0' and r.jh2_v = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               start_finished(true);
             end if;
           elsif bwe = '0' then
@@ -460,6 +509,10 @@ begin
     cmd := MC_NONE_S; cmd_lab := (others => '0');
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
+    join_free := '0';
+    if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1') then
+      join_free := '1';
+    end if;
     hold := '0';
     e1 := unpack(a_w);
     ec := WORD_NONE_C;
@@ -469,6 +522,10 @@ begin
 
     -- an if-chain, not a case: GHDL 2.0 writes a case on an enumeration without a default,
     -- from which Yosys would infer latches
+    v.sp := '0';
+    v.hj := '0';
+    v.sp2 := '0';
+    v.pb := '0';
     if r.rd_wait = '1' then
         -- the words read in the last clock are registered now; the state goes on next clock
         command(r.pend_cmd, r.pend_lab);
@@ -477,6 +534,12 @@ begin
         -- a finished child: its previous element is read now, for closeGap two clocks later
         if r.state = CHECK_MASTER_FIN_S and r.prv_is_m = '0' then
           aa := r.ef.prv;
+        end if;
+        -- a finished label's word is on its way: the next finished label's word is read beside it
+        -- (port A is free in this clock, and nothing is written); it stays the queue's head
+        if STREAM_C and r.state = CHECK_FINISHED_S and fq_v = '1' and r.fh_end = '0' then
+          aa := fq_l;
+          v.sp := '1';
         end if;
 
     elsif r.state = STARTUP_S then
@@ -597,6 +660,12 @@ begin
             wr_b(v.mb, mk(v.ea.nxt, v.ma, v.ma, '0'));
             v.last_b := v.mb;
             v.state := CORRECT_LAST_CHILD_S;
+            -- the words as written: a chain of singletons joined into A may go on in fastJoin
+            v.hm := v.ma; v.hc := v.mb; v.hcn := v.ea.nxt;
+            v.hw := mk(v.mb, acc_n, v.ma, v.ea.fin, sat_add(v.ea.size, v.eb.size));
+            if STREAM_C and acc_pend_v = '0' and v.ea.fin = '0' then
+              v.hj := '1';
+            end if;
             if (sw = '1' and b_last_q = '1') or (sw = '0' and a_last_q = '1') then
               -- A was alone too (both kept an accumulator, so figure 3.9 did not apply): no child to
               -- fix; the union ends in the next clock (no dispatch from this state)
@@ -686,7 +755,63 @@ begin
 
     elsif r.state = CORRECT_LAST_CHILD_S then
         wr_a(r.buf_child, mk(e2.nxt, r.last_b, e2.mst, e2.fin, e2.size));
-        union_done;
+        nb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
+        if r.hj = '1' and jq_v = '1' and r.jh_new = '0' and same_lab(nb, r.buf_child) = '0' then
+          -- a singleton was joined into a set with children, and the next join waits: its second
+          -- label's word is read now (port B; port A writes another label), for fastJoin
+          disp := '1';
+          rd_b(nb);
+          v.state := FAST_JOIN_S;
+        else
+          union_done;
+        end if;
+
+      -- ---------------------------------------------------------- a chain of singleton joins
+    elsif r.state = FAST_JOIN_S then
+        -- the head (a, b): b's word was read two clocks ago (it is in the read register). When a is
+        -- the set's master hm and b a singleton, b is linked in behind hm as in checkMasterFlags (hm
+        -- kept: its subset is the larger), in two clocks: hm's word now, b's and the old first
+        -- child's back pointer in fastLink. Words written since the read: hm (here, two clocks ago;
+        -- never read then), the last linked label (hc: written in the last clock, its word in the
+        -- register may be a singleton's) and the first child before it (its master field was
+        -- current): b among them is in hm's set. Anything else goes the general way (every word
+        -- is in the RAM: nothing to write back).
+        na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+        nb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
+        if jq_v = '1' and r.jh_new = '0' and same_lab(na, r.hm) = '1' and same_lab(nb, r.hc) = '0'
+           and same_lab(nb, r.hm) = '0' and same_lab(e2.mst, nb) = '1' and e2.nxt = 0 and e2.prv = 0
+           and e2.fin = '0' then
+          jpop := '1';
+          nw := r.hw;
+          nw.nxt := nb;
+          nw.size := sat_add(r.hw.size, e2.size);
+          wr_a(r.hm, nw);
+          v.hw := nw;
+          v.fj_b := nb;
+          -- the next join's second label is read now, for the fastJoin after fastLink (not when it is
+          -- hm, written now through port A; it is in hm's set then)
+          nb := resize(unsigned(r.jh2_d(LW_C - 1 downto 0)), 16);
+          v.spj := '0';
+          if r.jh2_v = '1' and r.jh2_new = '0' and same_lab(nb, r.hm) = '0' then
+            rd_b_early(nb);
+            v.spj := '1';
+          end if;
+          v.state := FAST_LINK_S;
+        else
+          dispatch;  -- (the head is still the join: the general way)
+        end if;
+
+    elsif r.state = FAST_LINK_S then
+        wr_a(r.fj_b, mk(r.hc, r.hm, r.hm, '0'));
+        wr_b(r.hc, mk(r.hcn, r.fj_b, r.hm, '0'));
+        v.hcn := r.hc;
+        v.hc := r.fj_b;
+        if r.spj = '1' and jq_v = '1' and r.jh_new = '0' then
+          disp := '1';
+          v.state := FAST_JOIN_S;
+        else
+          dispatch;
+        end if;
 
       -- ---------------------------------------------------------- finished labels
     elsif r.state = GET_FINISHED_S then
@@ -739,11 +864,40 @@ begin
           if e1.nxt = 0 then b_m := '1'; end if;
         end if;
         -- a_m: the finished label is a master; b_m: its word is the last of the list
-        if a_m = '1' and b_m = '1' then
+        if r.st_def = '1' and not (a_m = '1' and b_m = '1' and acc0 = '1') then
+          -- a streamed finish that is no region of one label: its store into buffer A leaves now,
+          -- and this state runs again on the same words in the next clock (as after a wait clock)
+          command(MC_STORE_A_S, r.f);
+          hold := '1';
+          v.st_def := '0';
+        elsif a_m = '1' and b_m = '1' then
           if acc0 = '1' then
             command(MC_SEND_S, r.f);       -- a region of one label: done
             free_label(r.f);
-            dispatch;
+            v.st_def := '0';
+            if STREAM_C and r.sp = '1' and fq_v = '1' and join_free = '1' then
+              -- the head's word was read in the last clock (it reaches the read register now): it
+              -- is checked in the next clock, without a wait; a SEND writes no word, so that word is
+              -- current (a new label's notice below is another label: it came from the pool)
+              disp := '1';
+              fpop := '1';
+              v.f := fq_l;
+              v.f_on_b := '0';
+              v.st_def := '1';
+              v.state := CHECK_FINISHED_S;
+              if r.fh2_v = '1' and r.fh2_end = '0' then
+                aa := r.fh2_l;   -- the head of the next clock
+                v.sp := '1';
+              end if;
+              if jq_v = '1' then  -- a notice (no join waits: joins go first), written through port B
+                jpop := '1';
+                na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+                ba := na; bwe := '1';
+                bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+              end if;
+            else
+              dispatch;
+            end if;
           else
             -- its accumulator joins it (buffer A holds the label's record) and the region leaves
             command(MC_STORE_B_S, e1.prv);
@@ -759,6 +913,23 @@ begin
             acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '0';
             v.state := ACC_MERGE_S;
           end if;
+        elsif FASTREM_C and fwd_r = '1' and r.sp2 = '1' and fq_v = '1' and same_lab(fq_l, e1.prv) = '1'
+              and (e1.nxt = 0 or r.nd = '1') and e1.prv /= e1.mst and same_lab(e1.mst, r.m) = '1'
+              and (r.fm = '1' or m_acc0_r = '0') then
+          -- a chain from the tail: the child's master is the one of the child before (its word, in
+          -- em, is unchanged: closeGap wrote no master), it has no next element, and the previous
+          -- element's word (the finished queue's head) reaches the port-B register now: closeGap
+          -- follows at once (no reads, no wait)
+          command(MC_STORE_A_S, r.f);
+          v.pb := '1';
+          v.state := CLOSE_GAP_S;
+          if jq_v = '1' and r.jh_new = '1' and join_free = '1' then
+            -- a notice waits and no join behind it: written now through port B (no access this clock)
+            jpop := '1';
+            na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+            ba := na; bwe := '1';
+            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+          end if;
         else
           if not DS_RD_REG_G then
             command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
@@ -767,13 +938,22 @@ begin
           end if;
           v.m := e1.mst;
           rd_a(e1.mst);
-          rd_b(e1.nxt);
+          if FASTREM_C and fwd_r = '1' and r.nd = '1' then
+            wr_b(e1.nxt, r.en);  -- the next element's word, held by the chain: written back, not read
+            v.nd := '0';
+            v.enk := '1';
+          else
+            rd_b(e1.nxt);
+          end if;
           v.state := CHECK_MASTER_FIN_S;
         end if;
 
     elsif r.state = CHECK_MASTER_FIN_S then
         v.em := e1;
-        v.en := e2;
+        if r.enk = '0' then
+          v.en := e2;
+        end if;
+        v.enk := '0';
         v.fm := e1.fin;
         m_acc0_v := '1';
         if ACC_C then
@@ -794,6 +974,8 @@ begin
     elsif r.state = CLOSE_GAP_S then
         if r.prv_is_m = '1' then
           ep := r.em;
+        elsif FASTREM_C and r.pb = '1' then
+          ep := e2;
         else
           ep := e1;
         end if;
@@ -811,8 +993,22 @@ begin
             ep.prv := r.f;
           end if;
           wr_a(r.ef.prv, mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size));
+          -- the chain below goes on: the next element's word is written by the closeGap that ends it
+          -- (every child of the chain has that next element), or back by checkFinished
+          cont := '0';
+          if (r.fm = '1' or (ACC_C and m_acc0_r = '0')) and ACC_C and r.prv_is_m = '0'
+             and (jq_v = '0' or (FASTREM_C and join_free = '1')) and fq_v = '1'
+             and same_lab(fq_l, r.ef.prv) = '1' then
+            cont := '1';
+          end if;
+          v.nd := '0';
           if r.ef_last = '0' then
-            wr_b(r.ef.nxt, mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size));
+            v.en := mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size);
+            if FASTREM_C and cont = '1' then
+              v.nd := '1';
+            else
+              wr_b(r.ef.nxt, v.en);
+            end if;
           end if;
           if r.fm = '1' or (ACC_C and m_acc0_r = '0') then
             -- the one-copy build adds buffer A (the child) to the target's record in one command
@@ -823,7 +1019,7 @@ begin
               command(mop, r.em.prv);  -- into the master's accumulator
             end if;
             free_label(r.f);
-            if ACC_C and r.prv_is_m = '0' and jq_v = '0' and fq_v = '1' and same_lab(fq_l, r.ef.prv) = '1' then
+            if cont = '1' then
               -- the next finished label is the previous element (a child too): its word is the one
               -- written now, so checkFinished goes on without a read (its store leaves after the
               -- wait clock that follows, not in the clock after this MERGE)
@@ -833,6 +1029,12 @@ begin
               v.ef := mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size);
               fwd_v := '1';
               v.state := CHECK_FINISHED_S;
+              if FASTREM_C and r.fh2_v = '1' and r.fh2_end = '0' then
+                -- port B is free: the finished label after it (the head of the next clock) is read
+                -- now, for a chain from the tail (checkFinished, fast)
+                rd_b_early(r.fh2_l);
+                v.sp2 := '1';
+              end if;
             else
               dispatch;
             end if;
@@ -939,30 +1141,75 @@ begin
 
     q_hold <= hold;
     a_addr <= lab_addr(aa, LABELS_G);
+    aa_i <= aa;
     b_addr <= lab_addr(ba, LABELS_G);
     a_we <= awe; b_we <= bwe;
     a_wr <= pack(aw); b_wr <= pack(bw);
     -- queue heads: refilled when empty or taken (read the queues here, for the sensitivity list)
     jq_pop_i <= '0';
     fq_pop_i <= '0';
+    -- the join queue's head and the entry behind it (as for the finished queue below)
+    jq_take := '0';
     if r.jh_v = '0' or jpop = '1' then
-      v.jh_v := Jq_Valid;
-      v.jh_d := Jq_Data;
-      v.jh_new := '0';
+      if r.jh2_v = '1' then
+        v.jh_v := '1'; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new;
+        v.jh2_v := '0';
+      else
+        v.jh_v := Jq_Valid;
+        v.jh_d := Jq_Data;
+        v.jh_new := '0';
+        if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
+          v.jh_new := '1';
+        end if;
+        jq_take := Jq_Valid;
+      end if;
+    end if;
+    if STREAM_C and jq_take = '0' and v.jh_v = '1' and v.jh2_v = '0' then
+      v.jh2_v := Jq_Valid;
+      v.jh2_d := Jq_Data;
+      v.jh2_new := '0';
       if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
-        v.jh_new := '1';
+        v.jh2_new := '1';
       end if;
-      jq_pop_i <= Jq_Valid;
+      jq_take := Jq_Valid;
     end if;
+    jq_pop_i <= jq_take;
+    jc := jc_r;
+    if Jq_PushJoin = '1' then
+      jc := jc + 1;
+    end if;
+    if jq_take = '1' and unsigned(Jq_Data(LW_C - 1 downto 0)) /= 0 then
+      jc := jc - 1;
+    end if;
+    jc_n <= jc;
+    jz_n <= '1' when jc = 0 else '0';
+    -- the finished queue's head and the entry behind it: the head is refilled from the second when
+    -- that holds one, else from the queue; the second from the queue behind a valid head
+    fq_take := '0';
     if r.fh_v = '0' or fpop = '1' then
-      v.fh_v := Fq_Valid;
-      v.fh_l := Fq_Label;
-      v.fh_end := '0';
-      if Fq_Label = 0 then
-        v.fh_end := '1';
+      if r.fh2_v = '1' then
+        v.fh_v := '1'; v.fh_l := r.fh2_l; v.fh_end := r.fh2_end;
+        v.fh2_v := '0';
+      else
+        v.fh_v := Fq_Valid;
+        v.fh_l := Fq_Label;
+        v.fh_end := '0';
+        if Fq_Label = 0 then
+          v.fh_end := '1';
+        end if;
+        fq_take := Fq_Valid;
       end if;
-      fq_pop_i <= Fq_Valid;
     end if;
+    if STREAM_C and fq_take = '0' and v.fh_v = '1' and v.fh2_v = '0' then
+      v.fh2_v := Fq_Valid;
+      v.fh2_l := Fq_Label;
+      v.fh2_end := '0';
+      if Fq_Label = 0 then
+        v.fh2_end := '1';
+      end if;
+      fq_take := Fq_Valid;
+    end if;
+    fq_pop_i <= fq_take;
     cmd_i <= cmd;
     cmd_lab_i <= cmd_lab;
 
@@ -997,7 +1244,9 @@ begin
       acc_pend_r <= acc_pend_n; acc_send_r <= acc_send_n; m_acc0_r <= m_acc0_n;
       acc_src_r <= lt(acc_src_n); acc_dst_r <= lt(acc_dst_n);
       fwd_r <= fwd_n;
+      ra_r <= lt(aa_i);
       jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
+      jc_r <= jc_n; jz_r <= jz_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -1010,7 +1259,7 @@ begin
         same_m_q <= same_lab(unpack(a_rd).mst, unpack(b_rd).mst);
         a_mja_q <= same_lab(unpack(a_rd).mst, r.ja);
         b_mjb_q <= same_lab(unpack(b_rd).mst, r.jb);
-        a_mf_q <= same_lab(unpack(a_rd).mst, r.f);
+        a_mf_q <= same_lab(unpack(a_rd).mst, ra_r);
         b_mf_q <= same_lab(unpack(b_rd).mst, r.f);
       end if;
       mc_cmd_r <= cmd_i;
@@ -1021,6 +1270,7 @@ begin
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         jh_ok_r <= '0'; fh_ok_r <= '0';
+        jc_r <= (others => '0'); jz_r <= '1';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
       end if;
