@@ -190,16 +190,20 @@ architecture rtl of bt_linked_labels is
     fh2_end    : std_logic;
     sp         : std_logic;   -- the head's word was read in the last clock (a streamed finish)
     st_def     : std_logic;   -- a streamed finish: its store into buffer A is not issued yet
-    jh2_v      : std_logic;   -- the join queue's entry behind the head
+    jh2_v      : std_logic;   -- the join queue's two entries behind the head
     jh2_d      : std_logic_vector(31 downto 0);
     jh2_new    : std_logic;
-    -- a chain of singletons joined into one set (fastJoin): the set's master and its word as written,
-    -- its first child and that child's next element; the label fastJoin links in fastLink
+    jh3_v      : std_logic;
+    jh3_d      : std_logic_vector(31 downto 0);
+    jh3_new    : std_logic;
+    -- a chain of singletons joined into one set (fastJoin): the set's master and its word, its first
+    -- child and that child's next element; in the chain the master's and the first child's words are
+    -- held here and written when the chain ends (hd)
     hj         : std_logic;   -- checkMasterFlags joined a singleton (B) into a set with children (A)
     hm, hc, hcn : label_t;
     hw         : word_t;
-    fj_b       : label_t;
-    spj        : std_logic;   -- fastJoin read the next join's second label (its word for fastJoin)
+    hd         : std_logic;
+    sj         : std_logic_vector(1 downto 0);  -- the word of the head of two clocks later was read
     sp2        : std_logic;   -- closeGap read the next finished label's word (port B) for a chain
     pb         : std_logic;   -- closeGap finds the previous element's word in the port-B register
     nd         : std_logic;   -- en is the next element's word, not yet written (a chain goes on)
@@ -215,8 +219,9 @@ architecture rtl of bt_linked_labels is
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
     jh_new => '0', fh_end => '0', fh2_v => '0', fh2_l => (others => '0'), fh2_end => '0', sp => '0',
-    st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', hj => '0', hm => (others => '0'),
-    hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, fj_b => (others => '0'), spj => '0',
+    st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', jh3_v => '0',
+    jh3_d => (others => '0'), jh3_new => '0', hj => '0', hm => (others => '0'),
+    hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, hd => '0', sj => "00",
     sp2 => '0', pb => '0', nd => '0', enk => '0',
     fast_join => '0');
   -- the registers keep a label's LW_C bits only: every label is below 2^LW_C, and without this
@@ -241,7 +246,7 @@ architecture rtl of bt_linked_labels is
     t.ea := wt(v.ea); t.eb := wt(v.eb); t.ef := wt(v.ef); t.em := wt(v.em); t.en := wt(v.en);
     t.m := lt(v.m); t.c := lt(v.c); t.new_master := lt(v.new_master); t.buf_child := lt(v.buf_child);
     t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.fh2_l := lt(v.fh2_l);
-    t.hm := lt(v.hm); t.hc := lt(v.hc); t.hcn := lt(v.hcn); t.hw := wt(v.hw); t.fj_b := lt(v.fj_b); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
+    t.hm := lt(v.hm); t.hc := lt(v.hc); t.hcn := lt(v.hcn); t.hw := wt(v.hw); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
     t.pend_lab := lt(v.pend_lab);
     return t;
   end function;
@@ -367,8 +372,9 @@ begin
     variable acc_src_v, acc_dst_v : label_t;
     variable fwd_v : std_logic;
     variable mop : mcmd_t;
-    variable fq_take, jq_take : std_logic;
+    variable fq_take, jq_take, jq_new : std_logic;
     variable nb : label_t;
+    variable fj_ok, fj_same : std_logic;
     variable nw : word_t;
     variable jc : unsigned(15 downto 0);
     variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
@@ -417,7 +423,7 @@ begin
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and r.jh2_v = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
+            if Jq_Valid = '0' and r.jh2_v = '0' and r.jh3_v = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               start_finished(true);
             end if;
           elsif bwe = '0' then
@@ -510,7 +516,8 @@ begin
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
     join_free := '0';
-    if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1') then
+    if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1')
+       and (r.jh3_v = '0' or r.jh3_new = '1') then
       join_free := '1';
     end if;
     hold := '0';
@@ -524,6 +531,7 @@ begin
     -- from which Yosys would infer latches
     v.sp := '0';
     v.hj := '0';
+    v.sj := r.sj(0) & '0';
     v.sp2 := '0';
     v.pb := '0';
     if r.rd_wait = '1' then
@@ -534,6 +542,11 @@ begin
         -- a finished child: its previous element is read now, for closeGap two clocks later
         if r.state = CHECK_MASTER_FIN_S and r.prv_is_m = '0' then
           aa := r.ef.prv;
+        end if;
+        -- the chain of singleton joins starts: the second join's second label is read now
+        if STREAM_C and r.state = FAST_JOIN_S and r.jh2_v = '1' and r.jh2_new = '0' then
+          rd_b_early(resize(unsigned(r.jh2_d(LW_C - 1 downto 0)), 16));
+          v.sj(0) := '1';
         end if;
         -- a finished label's word is on its way: the next finished label's word is read beside it
         -- (port A is free in this clock, and nothing is written); it stays the queue's head
@@ -761,6 +774,8 @@ begin
           -- label's word is read now (port B; port A writes another label), for fastJoin
           disp := '1';
           rd_b(nb);
+          v.sj(0) := '1';
+          v.hd := '0';
           v.state := FAST_JOIN_S;
         else
           union_done;
@@ -768,49 +783,50 @@ begin
 
       -- ---------------------------------------------------------- a chain of singleton joins
     elsif r.state = FAST_JOIN_S then
-        -- the head (a, b): b's word was read two clocks ago (it is in the read register). When a is
-        -- the set's master hm and b a singleton, b is linked in behind hm as in checkMasterFlags (hm
-        -- kept: its subset is the larger), in two clocks: hm's word now, b's and the old first
-        -- child's back pointer in fastLink. Words written since the read: hm (here, two clocks ago;
-        -- never read then), the last linked label (hc: written in the last clock, its word in the
-        -- register may be a singleton's) and the first child before it (its master field was
-        -- current): b among them is in hm's set. Anything else goes the general way (every word
-        -- is in the RAM: nothing to write back).
+        -- the head (a, b): b's word was read two clocks ago (it is in the read register, sj(1)). When
+        -- a is the set's master hm and b a singleton, b becomes hm's first child, as checkMasterFlags
+        -- would link it (hm is kept: its subset is the larger), in one clock: the first child before
+        -- it gets its last word (its back pointer to b), through port A; hm's word and b's (the new
+        -- first child) stay in the registers until the chain ends (hd). Words not current in the RAM
+        -- when the read was issued: hm's, the first child's and the one before (written in the last
+        -- clock) — b among them is in hm's set, as is a b whose master field is hm: the join is
+        -- carried out already. Port B reads the second label of the join that is the head two clocks
+        -- later (not the label written through port A now). Anything else ends the chain: hm's and
+        -- the first child's words are written, and the join goes the general way.
         na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
         nb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
-        if jq_v = '1' and r.jh_new = '0' and same_lab(na, r.hm) = '1' and same_lab(nb, r.hc) = '0'
-           and same_lab(nb, r.hm) = '0' and same_lab(e2.mst, nb) = '1' and e2.nxt = 0 and e2.prv = 0
-           and e2.fin = '0' then
-          jpop := '1';
-          nw := r.hw;
-          nw.nxt := nb;
-          nw.size := sat_add(r.hw.size, e2.size);
-          wr_a(r.hm, nw);
-          v.hw := nw;
-          v.fj_b := nb;
-          -- the next join's second label is read now, for the fastJoin after fastLink (not when it is
-          -- hm, written now through port A; it is in hm's set then)
-          nb := resize(unsigned(r.jh2_d(LW_C - 1 downto 0)), 16);
-          v.spj := '0';
-          if r.jh2_v = '1' and r.jh2_new = '0' and same_lab(nb, r.hm) = '0' then
-            rd_b_early(nb);
-            v.spj := '1';
+        fj_ok := '0';
+        fj_same := '0';
+        if jq_v = '1' and r.jh_new = '0' and r.sj(1) = '1' and same_lab(na, r.hm) = '1' then
+          if same_lab(nb, r.hm) = '1' or same_lab(nb, r.hc) = '1' or same_lab(nb, r.hcn) = '1'
+             or same_lab(e2.mst, r.hm) = '1' then
+            fj_same := '1';
+          elsif same_lab(e2.mst, nb) = '1' and e2.nxt = 0 and e2.prv = 0 and e2.fin = '0' then
+            fj_ok := '1';
           end if;
-          v.state := FAST_LINK_S;
-        else
-          dispatch;  -- (the head is still the join: the general way)
         end if;
-
-    elsif r.state = FAST_LINK_S then
-        wr_a(r.fj_b, mk(r.hc, r.hm, r.hm, '0'));
-        wr_b(r.hc, mk(r.hcn, r.fj_b, r.hm, '0'));
-        v.hcn := r.hc;
-        v.hc := r.fj_b;
-        if r.spj = '1' and jq_v = '1' and r.jh_new = '0' then
-          disp := '1';
-          v.state := FAST_JOIN_S;
+        if fj_ok = '1' or fj_same = '1' then
+          jpop := '1';
+          if fj_ok = '1' then
+            wr_a(r.hc, mk(r.hcn, nb, r.hm, '0'));
+            v.hw.nxt := nb;
+            v.hw.size := sat_add(r.hw.size, e2.size);
+            v.hcn := r.hc;
+            v.hc := nb;
+            v.hd := '1';
+          end if;
+          nb := resize(unsigned(r.jh3_d(LW_C - 1 downto 0)), 16);
+          if r.jh3_v = '1' and r.jh3_new = '0' and (fj_ok = '0' or same_lab(nb, r.hc) = '0') then
+            rd_b_early(nb);
+            v.sj(0) := '1';
+          end if;
         else
-          dispatch;
+          if r.hd = '1' then
+            wr_a(r.hm, r.hw);
+            wr_b(r.hc, mk(r.hcn, r.hm, r.hm, '0'));
+            v.hd := '0';
+          end if;
+          dispatch;  -- (the head is still the join: the general way)
         end if;
 
       -- ---------------------------------------------------------- finished labels
@@ -1148,29 +1164,26 @@ begin
     -- queue heads: refilled when empty or taken (read the queues here, for the sensitivity list)
     jq_pop_i <= '0';
     fq_pop_i <= '0';
-    -- the join queue's head and the entry behind it (as for the finished queue below)
+    -- the join queue's head and the two entries behind it (valid entries from the head on): taken
+    -- or empty, the head moves up; the first empty entry is filled from the queue
     jq_take := '0';
     if r.jh_v = '0' or jpop = '1' then
-      if r.jh2_v = '1' then
-        v.jh_v := '1'; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new;
-        v.jh2_v := '0';
-      else
-        v.jh_v := Jq_Valid;
-        v.jh_d := Jq_Data;
-        v.jh_new := '0';
-        if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
-          v.jh_new := '1';
-        end if;
-        jq_take := Jq_Valid;
-      end if;
+      v.jh_v := r.jh2_v; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new;
+      v.jh2_v := r.jh3_v; v.jh2_d := r.jh3_d; v.jh2_new := r.jh3_new;
+      v.jh3_v := '0';
     end if;
-    if STREAM_C and jq_take = '0' and v.jh_v = '1' and v.jh2_v = '0' then
-      v.jh2_v := Jq_Valid;
-      v.jh2_d := Jq_Data;
-      v.jh2_new := '0';
-      if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
-        v.jh2_new := '1';
-      end if;
+    jq_new := '0';
+    if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
+      jq_new := '1';
+    end if;
+    if v.jh_v = '0' then
+      v.jh_v := Jq_Valid; v.jh_d := Jq_Data; v.jh_new := jq_new;
+      jq_take := Jq_Valid;
+    elsif STREAM_C and v.jh2_v = '0' then
+      v.jh2_v := Jq_Valid; v.jh2_d := Jq_Data; v.jh2_new := jq_new;
+      jq_take := Jq_Valid;
+    elsif STREAM_C and v.jh3_v = '0' then
+      v.jh3_v := Jq_Valid; v.jh3_d := Jq_Data; v.jh3_new := jq_new;
       jq_take := Jq_Valid;
     end if;
     jq_pop_i <= jq_take;
