@@ -207,6 +207,11 @@ architecture rtl of bt_linked_labels is
     sp2        : std_logic;   -- closeGap read the next finished label's word (port B) for a chain
     pb         : std_logic;   -- closeGap finds the previous element's word in the port-B register
     nd         : std_logic;   -- en is the next element's word, not yet written (a chain goes on)
+    emv        : std_logic;   -- em is m's word as the RAM has it (no write to m since checkMasterFin)
+    nbq        : std_logic;   -- closeGap finds the next element's word in the port-B register
+    -- the RAM's writes of the last clock (emv: a write to m ends it)
+    wae, wbe   : std_logic;
+    wa, wb     : label_t;
     enk        : std_logic;   -- checkMasterFin keeps en (checkFinished wrote it back, read nothing)
     fast_join  : std_logic;   -- two masters, the one to join (B) alone, the kept one (A) with a child
                               -- whose word was read beside the hold (see checkMasters)
@@ -222,7 +227,8 @@ architecture rtl of bt_linked_labels is
     st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', jh3_v => '0',
     jh3_d => (others => '0'), jh3_new => '0', hj => '0', hm => (others => '0'),
     hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, hd => '0', sj => "00",
-    sp2 => '0', pb => '0', nd => '0', enk => '0',
+    sp2 => '0', pb => '0', nd => '0', enk => '0', emv => '0', nbq => '0', wae => '0', wbe => '0',
+    wa => (others => '0'), wb => (others => '0'),
     fast_join => '0');
   -- the registers keep a label's LW_C bits only: every label is below 2^LW_C, and without this
   -- synthesis keeps the upper bits as flip-flops (fed by multiplexers it cannot prove constant) and
@@ -246,6 +252,7 @@ architecture rtl of bt_linked_labels is
     t.ea := wt(v.ea); t.eb := wt(v.eb); t.ef := wt(v.ef); t.em := wt(v.em); t.en := wt(v.en);
     t.m := lt(v.m); t.c := lt(v.c); t.new_master := lt(v.new_master); t.buf_child := lt(v.buf_child);
     t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.fh2_l := lt(v.fh2_l);
+    t.wa := lt(v.wa); t.wb := lt(v.wb);
     t.hm := lt(v.hm); t.hc := lt(v.hc); t.hcn := lt(v.hcn); t.hw := wt(v.hw); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
     t.pend_lab := lt(v.pend_lab);
     return t;
@@ -379,6 +386,8 @@ begin
     variable jc : unsigned(15 downto 0);
     variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
     variable cont : std_logic;
+    variable emv_eff : std_logic;
+    variable enw : word_t;
     variable na : label_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
@@ -534,6 +543,12 @@ begin
     v.sj := r.sj(0) & '0';
     v.sp2 := '0';
     v.pb := '0';
+    -- em stays m's word while no write reaches m (the writes of the last clock, compared here)
+    emv_eff := r.emv;
+    if (r.wae = '1' and same_lab(r.wa, r.m) = '1') or (r.wbe = '1' and same_lab(r.wb, r.m) = '1') then
+      emv_eff := '0';
+    end if;
+    v.emv := emv_eff;
     if r.rd_wait = '1' then
         -- the words read in the last clock are registered now; the state goes on next clock
         command(r.pend_cmd, r.pend_lab);
@@ -547,6 +562,12 @@ begin
         if STREAM_C and r.state = FAST_JOIN_S and r.jh2_v = '1' and r.jh2_new = '0' then
           rd_b_early(resize(unsigned(r.jh2_d(LW_C - 1 downto 0)), 16));
           v.sj(0) := '1';
+        end if;
+        -- a child's neighbours are on their way (checkFinished with a known master): the finished
+        -- queue's head is read beside them, for checkFinished right after closeGap
+        if FASTREM_C and r.state = CLOSE_GAP_S and fq_v = '1' and r.fh_end = '0' then
+          aa := fq_l;
+          v.sp := '1';
         end if;
         -- a finished label's word is on its way: the next finished label's word is read beside it
         -- (port A is free in this clock, and nothing is written); it stays the queue's head
@@ -880,9 +901,11 @@ begin
           if e1.nxt = 0 then b_m := '1'; end if;
         end if;
         -- a_m: the finished label is a master; b_m: its word is the last of the list
-        if r.st_def = '1' and not (a_m = '1' and b_m = '1' and acc0 = '1') then
-          -- a streamed finish that is no region of one label: its store into buffer A leaves now,
-          -- and this state runs again on the same words in the next clock (as after a wait clock)
+        v.st_def := '0';
+        if r.st_def = '1' and a_m = '1' and not (b_m = '1' and acc0 = '1') then
+          -- a streamed finish of a master that is no region of one label: its store into buffer A
+          -- leaves now, and this state runs again on the same words in the next clock (as after a
+          -- wait clock; a streamed child's store leaves with its own reads below)
           command(MC_STORE_A_S, r.f);
           hold := '1';
           v.st_def := '0';
@@ -931,7 +954,7 @@ begin
           end if;
         elsif FASTREM_C and fwd_r = '1' and r.sp2 = '1' and fq_v = '1' and same_lab(fq_l, e1.prv) = '1'
               and (e1.nxt = 0 or r.nd = '1') and e1.prv /= e1.mst and same_lab(e1.mst, r.m) = '1'
-              and (r.fm = '1' or m_acc0_r = '0') then
+              and emv_eff = '1' and (r.fm = '1' or m_acc0_r = '0') then
           -- a chain from the tail: the child's master is the one of the child before (its word, in
           -- em, is unchanged: closeGap wrote no master), it has no next element, and the previous
           -- element's word (the finished queue's head) reaches the port-B register now: closeGap
@@ -946,12 +969,29 @@ begin
             ba := na; bwe := '1';
             bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
           end if;
+        elsif FASTREM_C and emv_eff = '1' and same_lab(e1.mst, r.m) = '1' and (r.fm = '1' or m_acc0_r = '0')
+              and not (r.fm = '1' and e1.prv = e1.mst and e1.nxt = 0) then
+          -- a child of the master of the child before (its word, em, unchanged since): no read of
+          -- the master; the previous and the next element are read now (when not the master, and
+          -- not held by a chain), closeGap follows after the wait clock
+          if fwd_r = '1' or r.st_def = '1' then
+            command(MC_STORE_A_S, r.f);  -- (leaves in the wait clock)
+          end if;
+          if e1.prv /= e1.mst then
+            rd_a(e1.prv);
+          end if;
+          if e1.nxt /= 0 and not (fwd_r = '1' and r.nd = '1') then
+            rd_b(e1.nxt);
+            v.nbq := '1';
+          end if;
+          v.state := CLOSE_GAP_S;
         else
           if not DS_RD_REG_G then
             command(r.pend_cmd, r.pend_lab);  -- buffer A for the merge in closeGap
-          elsif fwd_r = '1' then
+          elsif fwd_r = '1' or r.st_def = '1' then
             command(MC_STORE_A_S, r.f);       -- (leaves in the wait clock)
           end if;
+          v.emv := '0';
           v.m := e1.mst;
           rd_a(e1.mst);
           if FASTREM_C and fwd_r = '1' and r.nd = '1' then
@@ -966,6 +1006,7 @@ begin
 
     elsif r.state = CHECK_MASTER_FIN_S then
         v.em := e1;
+        v.emv := '1';
         if r.enk = '0' then
           v.en := e2;
         end if;
@@ -1018,8 +1059,13 @@ begin
             cont := '1';
           end if;
           v.nd := '0';
+          v.nbq := '0';
+          enw := r.en;
+          if FASTREM_C and r.nbq = '1' then
+            enw := e2;  -- read by checkFinished (a known master)
+          end if;
           if r.ef_last = '0' then
-            v.en := mk(r.en.nxt, r.ef.prv, r.en.mst, r.en.fin, r.en.size);
+            v.en := mk(enw.nxt, r.ef.prv, enw.mst, enw.fin, enw.size);
             if FASTREM_C and cont = '1' then
               v.nd := '1';
             else
@@ -1050,6 +1096,20 @@ begin
                 -- now, for a chain from the tail (checkFinished, fast)
                 rd_b_early(r.fh2_l);
                 v.sp2 := '1';
+              end if;
+            elsif FASTREM_C and r.sp = '1' and fq_v = '1' and (jq_v = '0' or join_free = '1')
+                  and same_lab(fq_l, r.ef.prv) = '0' then
+              -- the head's word was read in the wait clock (checkFinished with a known master)
+              disp := '1';
+              fpop := '1';
+              v.f := fq_l;
+              v.f_on_b := '0';
+              v.state := CHECK_FINISHED_S;
+              if r.ef_last = '0' and same_lab(fq_l, r.ef.nxt) = '1' then
+                v.ef := v.en;  -- the next element, written now: its word from here
+                fwd_v := '1';
+              else
+                v.st_def := '1';  -- its word reaches the read register now (no write of this clock is it)
               end if;
             else
               dispatch;
@@ -1155,6 +1215,7 @@ begin
       v.in_use := 0;
     end if;
 
+    v.wae := awe; v.wa := aa; v.wbe := bwe; v.wb := ba;
     q_hold <= hold;
     a_addr <= lab_addr(aa, LABELS_G);
     aa_i <= aa;
