@@ -14,7 +14,7 @@ HAND_MADE = sorted(HERE.glob("*.txt"))
 STATES = ["startup_s", "idle_s", "check_join_s", "check_masters_s", "check_master_flags_s", "join_fin_masters_s",
           "correct_masters_s", "update_masters_s", "correct_last_child_s", "get_finished_s", "check_finished_s",
           "check_master_fin_s", "close_gap_s", "acc_set_s", "acc_store_a_s", "acc_store_b_s", "acc_merge_s",
-          "fast_join_s"]
+          "fast_join_s", "fast_flush_s"]
 # the thesis' master exchange: only the DS_RD_REG_G = false build (the default build uses accumulators)
 EXCHANGE_STATES = ["clear_element_s", "replace_master_s"]
 

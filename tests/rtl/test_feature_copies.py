@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: MIT
 """One or two copies of the feature record (bt_core's ONE_COPY_G). The default build has one
 (bt_merge_deferred: the merge side's commands wait in a queue for the clocks in which the join side does
-not write port B); the two-copy build gives the join side a RAM of its own. Both are held to the same
-throughput guarantee (every structured family exact at 70 % idle clocks); at full load both are exact or
-flagged, the two-copy build with more headroom. The one-copy build's own checks run in GHDL here under
+not write port B); the two-copy build gives the join side a RAM of its own. Each is held to its own
+throughput guarantee (every structured family exact: the default build at 15 % idle clocks and 10 clocks
+a row, the two-copy build, whose merge of a finished child takes a STORE_B first, at 55 %); at full load
+both are exact or flagged. The one-copy build's own checks run in GHDL here under
 back-pressure (a full load that fills its command queue): no label back in the pool while a queued
 command names it, no command for a label in the pool, no command with the queue full."""
 import numpy as np
@@ -50,37 +51,39 @@ def test_one_copy_camera_frames_with_stalls_match_the_golden_model():
 
 def test_two_copies_meet_the_guarantee_with_every_assertion_at_126_wide():
     rows = run_stress(126, 40, ["stacked_combs", "dots_above_bar", "comb", "ladder"], "ghdl",
-                      hblank=guarantee_hblank(126), one_copy=False)
+                      hblank=guarantee_hblank(126, one_copy=False), one_copy=False)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
         assert r["labels"] <= labels_bound(126) and r["join"] <= join_bound(126), r
 
 
 def test_two_copies_meet_the_guarantee_on_the_1023_wide_netlist_with_more_headroom_at_full_load():
-    rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=guarantee_hblank(1023), one_copy=False)
+    rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=guarantee_hblank(1023, one_copy=False),
+                      one_copy=False)
     for r in rows:
         assert r["labels_size"] == 1007 and r["join_size"] == 511
         assert r["exact"] and not r["flagged"], r
         assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
     # at full load the join side's own copy leaves the merge side every clock: the pitch-4 dot field and
-    # the eight-row stack stay exact (the one-copy build flags both, tests/rtl/test_structured.py)
+    # the eight-row stack are exact (the one-copy build too since the fifteenth session)
     full = {r["image"]: r for r in run_stress(1023, 96, ["dots_above_bar", "stacked_combs"], "verilator",
                                               one_copy=False)}
     for name in ("dots p4", "stacked t8 p3"):
         assert full[name]["exact"] and not full[name]["flagged"], full[name]
 
 
-def test_one_copy_feature_side_serves_the_eight_row_stack_with_little_idle():
+def test_one_copy_feature_side_serves_the_eight_row_stack_at_full_load():
     """The join side writes a run of one label's groups once (a bar row: one write, not 341), and a finished
     child is added to its master's accumulator held in a register (MC_ADD_S: one port-B read a child, not
     three port clocks). The eight-row stack at pitch 3, where the join side writes in 341 of 342 clocks of
-    each teeth row, needed 93 clocks of line blanking (21 % idle) before both; 30 (8 %) are enough now."""
-    rows = {r["image"]: r for r in run_stress(1023, 96, ["stacked_combs"], "verilator", hblank=30)}
+    each teeth row, needed 93 clocks of line blanking (21 % idle) before both, 25 after them (fourteenth
+    session); since the fifteenth session's equivalence unit removes its children two clocks each in the
+    empty row, none."""
+    rows = {r["image"]: r for r in run_stress(1023, 96, ["stacked_combs"], "verilator")}
     r = rows["stacked t8 p3"]
     assert r["exact"] and not r["flagged"], r
-    # (it is near its limit here: peaks 915 of the 1007 labels and 464 of the 511 join-queue entries built,
-    # above the bounds, which hold while the unit keeps up)
-    assert r["labels"] <= r["labels_size"] and r["join"] <= r["join_size"], r
+    # within the bounds the build is sized by (peaks 522 of 853 labels, 169 of 341 join-queue entries)
+    assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
 
 
 def test_one_copy_feature_side_with_every_assertion_on_the_eight_row_stack():

@@ -1,20 +1,23 @@
 # SPDX-License-Identifier: MIT
-"""Structured worst cases (blobtrack.verify.stress, issue 15) on the default build (one copy of the feature
-record), sized by the worst-case
-bounds: at full load every frame is exact or flagged, never silently wrong, and every family but the
-dense ones the equivalence unit cannot serve at full load is exact; the measured join-queue model of
-docs/pl/core.md (a comb's bar queues ceil(W/p) joins in one row, the unit serves one every 2 clocks);
-and the throughput guarantee: with its line blanking every family is exact, within the bounds, and
-65 % idle clocks instead of 70 % are not enough for its worst family."""
+"""Structured worst cases (blobtrack.verify.stress, issues 15 and 28) on the default build (one copy of the
+feature record), sized by the worst-case bounds: at full load every frame is exact or flagged, never silently
+wrong, and every family but the stack of one-row combs at pitch 3 is exact; a comb's bar is served at one join
+a clock (docs/pl/core.md: its queue holds only what waits for the chain's start); at the ZedBoard's timing
+(15 % idle) every family is exact at 1023 wide; and the throughput guarantee (15 % idle and 10 clocks a row):
+every family exact, within the bounds, and 12 % idle clocks are not enough for the one-row stack."""
 import math
 
 import pytest
 from blobtrack.rtl.ghdl import join_bound, labels_bound
 from blobtrack.verify.stress import FAMILIES, board_hblank, guarantee_hblank, run_stress
 
-C_J = 2.0  # clocks per join of a singleton into a set in a chain: fastJoin + fastLink (docs/pl/core.md; 4.9 before)
+# a comb's bar: one join a clock in the chain (fastJoin), so the queue never holds more than what arrives
+# while the chain starts (before the fifteenth session: ceil(W/p) (1 - p / 4.9 / 3), 271 at pitch 3)
+CHAIN_START = 8
 # the dot fields since the fifteenth session (streamed one-label finishes; they needed 32 % and 9 % idle)
 SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text", "dots_above_bar")
+# every stack but the one-row teeth at pitch 3 (13 % idle at 1023 wide) since the fifteenth session
+STACKS_AT_FULL_LOAD = ("stacked t1 p6", "stacked t2 p3", "stacked t2 p6", "stacked t8 p3", "stacked t8 p6")
 
 
 def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netlist():
@@ -25,19 +28,21 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
         assert r["labels_size"] == 1007 and r["join_size"] == 511  # the default build: the bounds
         if r["family"] in SERVED_AT_FULL_LOAD:
             assert r["exact"] and not r["flagged"], r
+        if r["image"] in STACKS_AT_FULL_LOAD:
+            assert r["exact"] and not r["flagged"], r
         if r["family"] == "comb" and "top" not in r["image"]:
             pitch = int(r["image"].split()[1][1:])
-            teeth = math.ceil(1023 / pitch)
-            # the queue model: a join arrives every p/3 clocks, one leaves every C_J clocks
-            assert abs(r["join"] - teeth * (1 - pitch / 3 / C_J)) <= 4, r
+            # a join arrives every p/3 clocks and one leaves every clock: the ceil(W/p) joins of the bar
+            # never queue up
+            assert r["join"] <= CHAIN_START < math.ceil(1023 / pitch), r
             assert r["join"] <= join_bound(1023) and r["labels"] <= labels_bound(1023)
     by = {r["image"]: r for r in rows}
-    assert by["stacked t1 p3"]["flagged"]  # needs the guarantee's idle clocks
+    assert by["stacked t1 p3"]["flagged"]  # needs 13 % idle clocks
 
 
 def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
     hb = guarantee_hblank(1023)
-    assert hb == 796  # 70 % of the clocks idle: 341 beats and ceil(341 * 7 / 3) idle clocks a row
+    assert hb == 71  # 15 % of the clocks idle (ceil(0.15 * 341 / 0.85) = 61) and 10 clocks a row
     rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
@@ -45,27 +50,20 @@ def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
         assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
 
 
-# issue 28: what the default build serves at the ZedBoard's timing (15 % idle, 61 clocks of blanking at 1023
-# wide); the rest waits for the new equivalence unit (docs/pl/equivalence.md), with the idle each needs
-# (the pitch-3 dot field, 32 % before the fifteenth session's streamed finishes, is exact at full load now)
-NOT_YET_AT_BOARD_TIMING = {"stacked t1 p3": 69, "stacked t1 p6": 43, "stacked t2 p3": 59, "stacked t2 p6": 22}
-
-
-def test_at_the_zedboard_timing_every_family_is_exact_but_those_the_equivalence_unit_limits():
+def test_at_the_zedboard_timing_every_family_is_exact():
+    """Issue 28's first step: 15 % idle clocks, 61 clocks of blanking at 1023 wide (an 85 MHz camera into the
+    100 MHz core), without the guarantee's 10 clocks a row. Before the fifteenth session the one-row and
+    two-row stacks (69, 59, 43, 22 % idle needed) and the pitch-3 dot field (32 %) were flagged here."""
     hb = board_hblank(1023)
     assert hb == 61  # ceil(0.15 * 341 / 0.85)
     rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
-        assert r["exact"] or r["flagged"], r
-        if r["image"] in NOT_YET_AT_BOARD_TIMING:
-            assert r["flagged"], r  # when this fails, the guarantee moved: update the docs and this list
-        else:
-            # among them the eight-row stack at pitch 3, since the feature side's step 1 (it needed 21 %)
-            assert r["exact"] and not r["flagged"], r
+        assert r["exact"] and not r["flagged"], r
+        assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
 
 
 def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():
-    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=634)  # 65 % idle: ceil(341 * 65 / 35)
+    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=45)  # 12 % idle: the stack needs 51
     assert any(r["flagged"] for r in rows if r["image"] == "stacked t1 p3")
     assert all(r["exact"] or r["flagged"] for r in rows)
 

@@ -188,7 +188,8 @@ def markdown(rep: dict) -> str:
                   f"{s['hblank']} clocks of line blanking ({100 * s['idle']:.0f} % idle, the throughput guarantee), "
                   f"queues 4x the bounds): occupancy {s['start_occupancy']:.2f} -> {s['occupancy']:.2f} of "
                   f"the bounds; labels {s['max_labels']} (bound {s['bound_labels']}), join queue "
-                  f"{s['max_join_queue']} (bound {s['bound_join']}); overflow {s['overflow']}, wrong without a "
+                  f"{s['max_join_queue']} (bound {s['bound_join']}), finished queue {s['max_finished_queue']} "
+                  f"(the equivalence unit's backlog; a row brings at most 42); overflow {s['overflow']}, wrong without a "
                   f"flag {s['silent_mismatches']}; exact on the default build: {s['default_build_exact']}; "
                   f"saved as {s['image']}.")]
     lines += ["", ("Latencies in clocks: frame-done from the frame's last data beat; region from the end of the row "

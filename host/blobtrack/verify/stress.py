@@ -112,13 +112,19 @@ FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
 }
 
 
-# The throughput guarantee (docs/pl/core.md, "Throughput"): every image is exact when each row of B beats
-# is followed by at least B * IDLE / (1 - IDLE) idle clocks (a fraction IDLE of the clocks idle). The stack
-# of one-row combs at pitch 3 sets it; no unit that does one operation at a time can serve it at full load.
-GUARANTEE_IDLE = 0.70
 # The ZedBoard's own timing (issue 28): an 85 MHz CameraLink camera into the 100 MHz core leaves 15 % of the
 # clocks idle, ceil(0.15 B / 0.85) clocks of blanking after a row of B beats (61 at 1023 wide).
 BOARD_IDLE = 0.15
+# The throughput guarantee (docs/pl/core.md, "Throughput"): every image is exact when each row of B beats
+# is followed by at least ceil(B * IDLE / (1 - IDLE)) + EXTRA clocks of blanking: the ZedBoard's 15 % and 10
+# clocks a row for what the equivalence unit spends per row whatever the width (its chains' starts). The
+# stack of one-row combs at pitch 3 sets it (measured: 16, 18, 29, 51, 95 clocks at 126, 252, 504, 1023,
+# 2046 wide). At 504 wide and more the ZedBoard's timing alone suffices (tested at 1023 wide).
+GUARANTEE_IDLE = BOARD_IDLE
+GUARANTEE_EXTRA = 10
+# The two-copy build (ONE_COPY_G = false) removes a finished child in four clocks, not two (its merge needs
+# STORE_B first): its own guarantee, a fraction of idle clocks (the one-row stack needs 48 % at 1023 wide)
+TWO_COPY_IDLE = 0.55
 
 
 def idle_hblank(width: int, idle: float) -> int:
@@ -128,9 +134,12 @@ def idle_hblank(width: int, idle: float) -> int:
     return math.ceil(beats * idle / (1 - idle) - 1e-9)
 
 
-def guarantee_hblank(width: int) -> int:
-    """Line blanking (clocks) of the throughput guarantee for rows of `width` pixels (3 a beat)."""
-    return idle_hblank(width, GUARANTEE_IDLE)
+def guarantee_hblank(width: int, one_copy: bool = True) -> int:
+    """Line blanking (clocks) of the throughput guarantee for rows of `width` pixels (3 a beat), for the
+    default build (one copy of the feature record) or the two-copy build."""
+    if not one_copy:
+        return idle_hblank(width, TWO_COPY_IDLE)
+    return idle_hblank(width, GUARANTEE_IDLE) + GUARANTEE_EXTRA
 
 
 def board_hblank(width: int) -> int:
@@ -218,7 +227,8 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--hblank", type=click.IntRange(1), default=None,
               help="Clocks of line blanking (default 1: full load).")
 @click.option("--guarantee", is_flag=True,
-              help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle).")
+              help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle and "
+                   f"{GUARANTEE_EXTRA} clocks a row; {TWO_COPY_IDLE:.0%} idle with --two-copies).")
 @click.option("--zedboard", is_flag=True,
               help=f"Line blanking of the ZedBoard's timing ({BOARD_IDLE:.0%} of the clocks idle: an 85 MHz "
                    "camera into the 100 MHz core).")
@@ -230,7 +240,7 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
         raise click.UsageError("--guarantee, --zedboard and --hblank exclude each other")
     if one_copy and not ds_rd_reg:
         raise click.UsageError("--one-copy needs --ds-rd-reg (the thesis timing builds two copies)")
-    hb = guarantee_hblank(width) if guarantee else board_hblank(width) if zedboard else (hblank or 1)
+    hb = guarantee_hblank(width, one_copy) if guarantee else board_hblank(width) if zedboard else (hblank or 1)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
                       join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb, one_copy=one_copy)
     b = bounds(width)
@@ -261,10 +271,12 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
                       hblank: int | None = None) -> dict:
     """Hill climbing that aims at the bounds: start from the family image that fills the queues most,
     mutate it structurally (add a tooth, a bar piece, a dot row; clear a block) and keep what raises
-    the peak occupancy relative to the worst-case bounds of docs/pl/core.md, max(labels / labels_bound,
-    join queue / join_bound), on a build with queues four times the bounds (so no peak is cut off by a
-    full queue), with the line blanking of the throughput guarantee by default (at full load the dot
-    fields and stacked combs need more than any bound). Above 1: an image needs more than a bound.
+    the peak occupancy relative to the worst-case bounds of docs/pl/core.md and to the equivalence unit's
+    own bound, max(labels / labels_bound, join queue / join_bound, finished queue / runs a row): the unit
+    keeps up while the labels that finished wait for less than a row's worth of its work (a row brings at
+    most runs_bound(w) finishes), so the last term is its backlog in rows. On a build with queues four
+    times the bounds (so no peak is cut off by a full queue), with the line blanking of the throughput
+    guarantee by default. Above 1: an image needs more than a bound (or the unit fell a row behind).
     Every candidate is checked against the golden model (wrong and not flagged counts), and the worst
     image once more on the default build: it must be exact there."""
     from blobtrack.images import write_pgm
@@ -288,7 +300,7 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
         nonlocal silent
         exact, st = exact_on(img, size)
         silent += int(not exact and not st["overflow"])
-        occ = max(st["max_labels"] / bl, st["max_join_queue"] / bj)
+        occ = max(st["max_labels"] / bl, st["max_join_queue"] / bj, st["max_finished_queue"] / runs_bound(w))
         return occ, {**st, "exact": exact}
 
     seeds = [img for fam in FAMILIES for _, img in FAMILIES[fam](w, h)]
@@ -319,6 +331,7 @@ def structured_search(iterations: int, seed: int, w: int = 126, h: int = 128, ou
             "start_occupancy": start, "occupancy": best_occ,
             "max_labels": best_st["max_labels"], "labels": best_st["labels"],
             "max_join_queue": best_st["max_join_queue"], "join_queue_depth": best_st["join_queue_depth"],
+            "max_finished_queue": best_st["max_finished_queue"],
             "overflow": best_st["overflow"], "exact": best_st["exact"], "silent_mismatches": silent,
             "bound_labels": bl, "bound_join": bj,
             "default_build_exact": default_exact and not default_st["overflow"],

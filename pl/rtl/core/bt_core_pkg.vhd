@@ -144,7 +144,7 @@ package bt_core_pkg is
                       CHECK_FINISHED_S, CHECK_MASTER_FIN_S, CLOSE_GAP_S, CLEAR_ELEMENT_S, REPLACE_MASTER_S,
                       ACC_SET_S, ACC_STORE_A_S, ACC_STORE_B_S, ACC_MERGE_S,
                       -- a chain of singleton labels joined into one set (bt_linked_labels: fastJoin)
-                      FAST_JOIN_S);
+                      FAST_JOIN_S, FAST_FLUSH_S);
 
   -- observation of the equivalence handling for the testbench checkers (left open in synthesis)
   type ll_debug_t is record

@@ -208,6 +208,9 @@ architecture rtl of bt_linked_labels is
     pb         : std_logic;   -- closeGap finds the previous element's word in the port-B register
     nd         : std_logic;   -- en is the next element's word, not yet written (a chain goes on)
     emv        : std_logic;   -- em is m's word as the RAM has it (no write to m since checkMasterFin)
+    -- the same tests on ef, set where a chain hands its word on (fwd): its previous element is its
+    -- master, its master is m, it is the last element, its previous element is the next clock's head
+    ef_pm, ef_mm, ef_l0, ef_ph : std_logic;
     nbq        : std_logic;   -- closeGap finds the next element's word in the port-B register
     -- the RAM's writes of the last clock (emv: a write to m ends it)
     wae, wbe   : std_logic;
@@ -227,7 +230,8 @@ architecture rtl of bt_linked_labels is
     st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', jh3_v => '0',
     jh3_d => (others => '0'), jh3_new => '0', hj => '0', hm => (others => '0'),
     hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, hd => '0', sj => "00",
-    sp2 => '0', pb => '0', nd => '0', enk => '0', emv => '0', nbq => '0', wae => '0', wbe => '0',
+    sp2 => '0', pb => '0', nd => '0', enk => '0', emv => '0', ef_pm => '0', ef_mm => '0', ef_l0 => '0',
+    ef_ph => '0', nbq => '0', wae => '0', wbe => '0',
     wa => (others => '0'), wb => (others => '0'),
     fast_join => '0');
   -- the registers keep a label's LW_C bits only: every label is below 2^LW_C, and without this
@@ -274,6 +278,9 @@ architecture rtl of bt_linked_labels is
   -- the label port A was given in the last clock: the word on its output is that label's (a_mf_q
   -- compares the word's master with it; a streamed finish's read is issued before the label is r.f)
   signal aa_i, ra_r : label_t := (others => '0');
+  -- a finished child's tests on its word, beside the read registers (checkFinished decides on flags):
+  -- its previous element is its master; its master is the one em holds (m)
+  signal a_pm_q, b_pm_q, a_mm_q, b_mm_q : std_logic := '0';
   -- with the read register, a finished child that leaves its subset while the master still grows
   -- becomes the master's accumulator (the master's previous field, otherwise 0, points to it; later
   -- such children are merged into it; it is merged into the master when that finishes), instead of
@@ -293,6 +300,7 @@ architecture rtl of bt_linked_labels is
   -- the joins in the join queue (pushed, not yet in the head registers), and that count is 0
   signal jc_r, jc_n : unsigned(15 downto 0) := (others => '0');
   signal jz_r, jz_n : std_logic := '1';
+  signal tkj_r, tkj_n : std_logic := '0';  -- a join left the queue for the head registers
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -382,12 +390,14 @@ begin
     variable fq_take, jq_take, jq_new : std_logic;
     variable nb : label_t;
     variable fj_ok, fj_same : std_logic;
+    variable nb2 : label_t;
     variable nw : word_t;
     variable jc : unsigned(15 downto 0);
     variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
     variable cont : std_logic;
     variable emv_eff : std_logic;
     variable enw : word_t;
+    variable pm, mm, lst : std_logic;
     variable na : label_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
@@ -826,29 +836,40 @@ begin
             fj_ok := '1';
           end if;
         end if;
+        -- (the ports' addresses here do not depend on the decision: port A is given the first child,
+        -- written when the join is linked in, port B the label read)
+        aa := r.hc;
+        aw := mk(r.hcn, nb, r.hm, '0');
+        nb2 := resize(unsigned(r.jh3_d(LW_C - 1 downto 0)), 16);
+        ba := nb2;
+        if same_lab(nb2, r.hc) = '1' then
+          ba := (others => '0');  -- (not the label port A may write now: it is in hm's set anyway)
+        elsif r.jh3_v = '1' and r.jh3_new = '0' then
+          v.sj(0) := '1';
+        end if;
         if fj_ok = '1' or fj_same = '1' then
           jpop := '1';
           if fj_ok = '1' then
-            wr_a(r.hc, mk(r.hcn, nb, r.hm, '0'));
+            awe := '1';
             v.hw.nxt := nb;
             v.hw.size := sat_add(r.hw.size, e2.size);
             v.hcn := r.hc;
             v.hc := nb;
             v.hd := '1';
           end if;
-          nb := resize(unsigned(r.jh3_d(LW_C - 1 downto 0)), 16);
-          if r.jh3_v = '1' and r.jh3_new = '0' and (fj_ok = '0' or same_lab(nb, r.hc) = '0') then
-            rd_b_early(nb);
-            v.sj(0) := '1';
-          end if;
         else
-          if r.hd = '1' then
-            wr_a(r.hm, r.hw);
-            wr_b(r.hc, mk(r.hcn, r.hm, r.hm, '0'));
-            v.hd := '0';
-          end if;
-          dispatch;  -- (the head is still the join: the general way)
+          v.sj(0) := '0';
+          v.state := FAST_FLUSH_S;  -- (the head is still the join: the general way after it)
         end if;
+
+    elsif r.state = FAST_FLUSH_S then
+        -- the end of a chain of singleton joins: the held words are written (when one was linked in)
+        if r.hd = '1' then
+          wr_a(r.hm, r.hw);
+          wr_b(r.hc, mk(r.hcn, r.hm, r.hm, '0'));
+          v.hd := '0';
+        end if;
+        dispatch;
 
       -- ---------------------------------------------------------- finished labels
     elsif r.state = GET_FINISHED_S then
@@ -874,14 +895,19 @@ begin
           e1 := r.ef;  -- written by closeGap in the last clock (a child: the decisions below follow)
         end if;
         v.ef := e1;
-        v.prv_is_m := '0';
-        if e1.prv = e1.mst then
-          v.prv_is_m := '1';
+        if not DS_RD_REG_G then
+          pm := '0'; lst := '0'; mm := '0';
+          if e1.prv = e1.mst then pm := '1'; end if;
+          if e1.nxt = 0 then lst := '1'; end if;
+        elsif fwd_r = '1' then
+          pm := r.ef_pm; mm := r.ef_mm; lst := r.ef_l0;
+        elsif r.f_on_b = '1' then
+          pm := b_pm_q; mm := b_mm_q; lst := b_last_q;
+        else
+          pm := a_pm_q; mm := a_mm_q; lst := a_last_q;
         end if;
-        v.ef_last := '0';
-        if e1.nxt = 0 then
-          v.ef_last := '1';
-        end if;
+        v.prv_is_m := pm;
+        v.ef_last := lst;
         if not DS_RD_REG_G then
           v.pend_cmd := MC_NONE_S;  -- a dispatch's store of this label, without a wait clock to leave in
           v.pend_lab := (others => '0');
@@ -952,8 +978,8 @@ begin
             acc_src_v := e1.prv; acc_dst_v := r.f; acc_send_v := '0';
             v.state := ACC_MERGE_S;
           end if;
-        elsif FASTREM_C and fwd_r = '1' and r.sp2 = '1' and fq_v = '1' and same_lab(fq_l, e1.prv) = '1'
-              and (e1.nxt = 0 or r.nd = '1') and e1.prv /= e1.mst and same_lab(e1.mst, r.m) = '1'
+        elsif FASTREM_C and fwd_r = '1' and r.sp2 = '1' and fq_v = '1' and r.ef_ph = '1'
+              and (lst = '1' or r.nd = '1') and pm = '0' and mm = '1'
               and emv_eff = '1' and (r.fm = '1' or m_acc0_r = '0') then
           -- a chain from the tail: the child's master is the one of the child before (its word, in
           -- em, is unchanged: closeGap wrote no master), it has no next element, and the previous
@@ -969,18 +995,18 @@ begin
             ba := na; bwe := '1';
             bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
           end if;
-        elsif FASTREM_C and emv_eff = '1' and same_lab(e1.mst, r.m) = '1' and (r.fm = '1' or m_acc0_r = '0')
-              and not (r.fm = '1' and e1.prv = e1.mst and e1.nxt = 0) then
+        elsif FASTREM_C and emv_eff = '1' and mm = '1' and (r.fm = '1' or m_acc0_r = '0')
+              and not (r.fm = '1' and pm = '1' and lst = '1') then
           -- a child of the master of the child before (its word, em, unchanged since): no read of
           -- the master; the previous and the next element are read now (when not the master, and
           -- not held by a chain), closeGap follows after the wait clock
           if fwd_r = '1' or r.st_def = '1' then
             command(MC_STORE_A_S, r.f);  -- (leaves in the wait clock)
           end if;
-          if e1.prv /= e1.mst then
+          if pm = '0' then
             rd_a(e1.prv);
           end if;
-          if e1.nxt /= 0 and not (fwd_r = '1' and r.nd = '1') then
+          if lst = '0' and not (fwd_r = '1' and r.nd = '1') then
             rd_b(e1.nxt);
             v.nbq := '1';
           end if;
@@ -1089,6 +1115,10 @@ begin
               v.f := fq_l;
               v.f_on_b := '0';
               v.ef := mk(r.ef.nxt, ep.prv, ep.mst, ep.fin, ep.size);
+              v.ef_pm := same_lab(ep.prv, ep.mst);
+              v.ef_mm := same_lab(ep.mst, r.m);
+              v.ef_l0 := r.ef_last;
+              v.ef_ph := r.fh2_v and same_lab(ep.prv, r.fh2_l);
               fwd_v := '1';
               v.state := CHECK_FINISHED_S;
               if FASTREM_C and r.fh2_v = '1' and r.fh2_end = '0' then
@@ -1107,6 +1137,11 @@ begin
               v.state := CHECK_FINISHED_S;
               if r.ef_last = '0' and same_lab(fq_l, r.ef.nxt) = '1' then
                 v.ef := v.en;  -- the next element, written now: its word from here
+                v.ef_pm := same_lab(r.ef.prv, enw.mst);
+                v.ef_mm := same_lab(enw.mst, r.m);
+                v.ef_l0 := '0';
+                if enw.nxt = 0 then v.ef_l0 := '1'; end if;
+                v.ef_ph := r.fh2_v and same_lab(r.ef.prv, r.fh2_l);
                 fwd_v := '1';
               else
                 v.st_def := '1';  -- its word reaches the read register now (no write of this clock is it)
@@ -1252,9 +1287,10 @@ begin
     if Jq_PushJoin = '1' then
       jc := jc + 1;
     end if;
-    if jq_take = '1' and unsigned(Jq_Data(LW_C - 1 downto 0)) /= 0 then
-      jc := jc - 1;
+    if tkj_r = '1' then
+      jc := jc - 1;  -- (a join taken in the last clock: it waits in a head register now)
     end if;
+    tkj_n <= jq_take and not jq_new;
     jc_n <= jc;
     jz_n <= '1' when jc = 0 else '0';
     -- the finished queue's head and the entry behind it: the head is refilled from the second when
@@ -1320,7 +1356,7 @@ begin
       fwd_r <= fwd_n;
       ra_r <= lt(aa_i);
       jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
-      jc_r <= jc_n; jz_r <= jz_n;
+      jc_r <= jc_n; jz_r <= jz_n; tkj_r <= tkj_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -1334,6 +1370,10 @@ begin
         a_mja_q <= same_lab(unpack(a_rd).mst, r.ja);
         b_mjb_q <= same_lab(unpack(b_rd).mst, r.jb);
         a_mf_q <= same_lab(unpack(a_rd).mst, ra_r);
+        a_pm_q <= same_lab(unpack(a_rd).prv, unpack(a_rd).mst);
+        b_pm_q <= same_lab(unpack(b_rd).prv, unpack(b_rd).mst);
+        a_mm_q <= same_lab(unpack(a_rd).mst, r.m);
+        b_mm_q <= same_lab(unpack(b_rd).mst, r.m);
         b_mf_q <= same_lab(unpack(b_rd).mst, r.f);
       end if;
       mc_cmd_r <= cmd_i;
@@ -1344,7 +1384,7 @@ begin
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         jh_ok_r <= '0'; fh_ok_r <= '0';
-        jc_r <= (others => '0'); jz_r <= '1';
+        jc_r <= (others => '0'); jz_r <= '1'; tkj_r <= '0';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
       end if;
