@@ -188,6 +188,9 @@ architecture rtl of bt_linked_labels is
     fh2_v      : std_logic;   -- the finished queue's entry behind the head (its next read)
     fh2_l      : label_t;
     fh2_end    : std_logic;
+    fh3_v      : std_logic;
+    fh3_l      : label_t;
+    fh3_end    : std_logic;
     sp         : std_logic;   -- the head's word was read in the last clock (a streamed finish)
     st_def     : std_logic;   -- a streamed finish: its store into buffer A is not issued yet
     jh2_v      : std_logic;   -- the join queue's two entries behind the head
@@ -196,6 +199,9 @@ architecture rtl of bt_linked_labels is
     jh3_v      : std_logic;
     jh3_d      : std_logic_vector(31 downto 0);
     jh3_new    : std_logic;
+    jh4_v      : std_logic;   -- a fourth, so that the queue is read whenever it was not full
+    jh4_d      : std_logic_vector(31 downto 0);
+    jh4_new    : std_logic;
     -- a chain of singletons joined into one set (fastJoin): the set's master and its word, its first
     -- child and that child's next element; in the chain the master's and the first child's words are
     -- held here and written when the chain ends (hd)
@@ -226,9 +232,11 @@ architecture rtl of bt_linked_labels is
     new_master => (others => '0'), buf_child => (others => '0'), last_b => (others => '0'), first_fin => '0',
     next_new => 0, jh_v => '0', jh_d => (others => '0'), fh_v => '0', fh_l => (others => '0'), head_v => '0', head_lab => (others => '0'), rel2_v => '0', rel2 => (others => '0'), in_use => 0, rd_wait => '0',
     f_on_b => '0', pend_cmd => MC_NONE_S, pend_lab => (others => '0'), prv_is_m => '0', ef_last => '0',
-    jh_new => '0', fh_end => '0', fh2_v => '0', fh2_l => (others => '0'), fh2_end => '0', sp => '0',
+    jh_new => '0', fh_end => '0', fh2_v => '0', fh2_l => (others => '0'), fh2_end => '0', fh3_v => '0', fh3_l => (others => '0'),
+    fh3_end => '0', sp => '0',
     st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', jh3_v => '0',
-    jh3_d => (others => '0'), jh3_new => '0', hj => '0', hm => (others => '0'),
+    jh3_d => (others => '0'), jh3_new => '0', jh4_v => '0', jh4_d => (others => '0'), jh4_new => '0',
+    hj => '0', hm => (others => '0'),
     hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, hd => '0', sj => "00",
     sp2 => '0', pb => '0', nd => '0', enk => '0', emv => '0', ef_pm => '0', ef_mm => '0', ef_l0 => '0',
     ef_ph => '0', nbq => '0', wae => '0', wbe => '0',
@@ -255,7 +263,7 @@ architecture rtl of bt_linked_labels is
     t.ja := lt(v.ja); t.jb := lt(v.jb); t.f := lt(v.f); t.ma := lt(v.ma); t.mb := lt(v.mb);
     t.ea := wt(v.ea); t.eb := wt(v.eb); t.ef := wt(v.ef); t.em := wt(v.em); t.en := wt(v.en);
     t.m := lt(v.m); t.c := lt(v.c); t.new_master := lt(v.new_master); t.buf_child := lt(v.buf_child);
-    t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.fh2_l := lt(v.fh2_l);
+    t.last_b := lt(v.last_b); t.fh_l := lt(v.fh_l); t.fh2_l := lt(v.fh2_l); t.fh3_l := lt(v.fh3_l);
     t.wa := lt(v.wa); t.wb := lt(v.wb);
     t.hm := lt(v.hm); t.hc := lt(v.hc); t.hcn := lt(v.hcn); t.hw := wt(v.hw); t.head_lab := lt(v.head_lab); t.rel2 := lt(v.rel2);
     t.pend_lab := lt(v.pend_lab);
@@ -298,7 +306,8 @@ architecture rtl of bt_linked_labels is
   -- off the dispatch's paths)
   signal jh_ok_r, jh_ok_n, fh_ok_r, fh_ok_n : std_logic := '0';
   -- the joins in the join queue (pushed, not yet in the head registers), and that count is 0
-  signal jc_r, jc_n : unsigned(15 downto 0) := (others => '0');
+  signal jc_r, jc_n : unsigned(LW_C + 1 downto 0) := (others => '0');
+  signal pj_r : std_logic := '0';  -- Jq_PushJoin, registered (a join that matters is a row older)
   signal jz_r, jz_n : std_logic := '1';
   signal tkj_r, tkj_n : std_logic := '0';  -- a join left the queue for the head registers
   function wait_flag return std_logic is
@@ -387,18 +396,17 @@ begin
     variable acc_src_v, acc_dst_v : label_t;
     variable fwd_v : std_logic;
     variable mop : mcmd_t;
-    variable fq_take, jq_take, jq_new : std_logic;
+    variable fq_take, jq_take, jq_new, fq_end : std_logic;
     variable nb : label_t;
     variable fj_ok, fj_same : std_logic;
     variable nb2 : label_t;
-    variable nw : word_t;
-    variable jc : unsigned(15 downto 0);
+    variable jc : unsigned(LW_C + 1 downto 0);
     variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
     variable cont : std_logic;
     variable emv_eff : std_logic;
     variable enw : word_t;
     variable pm, mm, lst : std_logic;
-    variable na : label_t;
+    variable nn : label_t;  -- a join-queue entry's first label (a notice's new label)
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -442,7 +450,8 @@ begin
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and r.jh2_v = '0' and r.jh3_v = '0' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
+            if Jq_Valid = '0' and r.jh2_v = '0' and r.jh3_v = '0' and r.jh4_v = '0' and fq_v = '1' and r.fh_end = '0'
+               and bwe = '0' then
               start_finished(true);
             end if;
           elsif bwe = '0' then
@@ -536,7 +545,7 @@ begin
     jpop := '0'; fpop := '0'; disp := '0';
     join_free := '0';
     if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1')
-       and (r.jh3_v = '0' or r.jh3_new = '1') then
+       and (r.jh3_v = '0' or r.jh3_new = '1') and (r.jh4_v = '0' or r.jh4_new = '1') then
       join_free := '1';
     end if;
     hold := '0';
@@ -824,11 +833,11 @@ begin
         -- carried out already. Port B reads the second label of the join that is the head two clocks
         -- later (not the label written through port A now). Anything else ends the chain: hm's and
         -- the first child's words are written, and the join goes the general way.
-        na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+        nn := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
         nb := resize(unsigned(jq_d(LW_C - 1 downto 0)), 16);
         fj_ok := '0';
         fj_same := '0';
-        if jq_v = '1' and r.jh_new = '0' and r.sj(1) = '1' and same_lab(na, r.hm) = '1' then
+        if jq_v = '1' and r.jh_new = '0' and r.sj(1) = '1' and same_lab(nn, r.hm) = '1' then
           if same_lab(nb, r.hm) = '1' or same_lab(nb, r.hc) = '1' or same_lab(nb, r.hcn) = '1'
              or same_lab(e2.mst, r.hm) = '1' then
             fj_same := '1';
@@ -956,9 +965,9 @@ begin
               end if;
               if jq_v = '1' then  -- a notice (no join waits: joins go first), written through port B
                 jpop := '1';
-                na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-                ba := na; bwe := '1';
-                bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+                nn := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+                ba := nn; bwe := '1';
+                bw := mk((others => '0'), (others => '0'), nn, '0', to_unsigned(1, SW_C));
               end if;
             else
               dispatch;
@@ -991,9 +1000,9 @@ begin
           if jq_v = '1' and r.jh_new = '1' and join_free = '1' then
             -- a notice waits and no join behind it: written now through port B (no access this clock)
             jpop := '1';
-            na := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-            ba := na; bwe := '1';
-            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            nn := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
+            ba := nn; bwe := '1';
+            bw := mk((others => '0'), (others => '0'), nn, '0', to_unsigned(1, SW_C));
           end if;
         elsif FASTREM_C and emv_eff = '1' and mm = '1' and (r.fm = '1' or m_acc0_r = '0')
               and not (r.fm = '1' and pm = '1' and lst = '1') then
@@ -1260,31 +1269,41 @@ begin
     -- queue heads: refilled when empty or taken (read the queues here, for the sensitivity list)
     jq_pop_i <= '0';
     fq_pop_i <= '0';
-    -- the join queue's head and the two entries behind it (valid entries from the head on): taken
-    -- or empty, the head moves up; the first empty entry is filled from the queue
-    jq_take := '0';
+    -- the join queue's head and the three entries behind it (valid entries from the head on): taken
+    -- or empty, the head moves up; the queue is read when the last entry was empty at the clock's
+    -- start (so that its pop depends on no decision of this clock), into the first empty entry
     if r.jh_v = '0' or jpop = '1' then
       v.jh_v := r.jh2_v; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new;
       v.jh2_v := r.jh3_v; v.jh2_d := r.jh3_d; v.jh2_new := r.jh3_new;
-      v.jh3_v := '0';
+      v.jh3_v := r.jh4_v; v.jh3_d := r.jh4_d; v.jh3_new := r.jh4_new;
+      v.jh4_v := '0';
     end if;
     jq_new := '0';
     if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
       jq_new := '1';
     end if;
-    if v.jh_v = '0' then
-      v.jh_v := Jq_Valid; v.jh_d := Jq_Data; v.jh_new := jq_new;
+    jq_take := '0';
+    if STREAM_C then
+      if r.jh4_v = '0' then
+        jq_take := Jq_Valid;
+      end if;
+    elsif r.jh_v = '0' or jpop = '1' then
       jq_take := Jq_Valid;
-    elsif STREAM_C and v.jh2_v = '0' then
-      v.jh2_v := Jq_Valid; v.jh2_d := Jq_Data; v.jh2_new := jq_new;
-      jq_take := Jq_Valid;
-    elsif STREAM_C and v.jh3_v = '0' then
-      v.jh3_v := Jq_Valid; v.jh3_d := Jq_Data; v.jh3_new := jq_new;
-      jq_take := Jq_Valid;
+    end if;
+    if jq_take = '1' then
+      if v.jh_v = '0' then
+        v.jh_v := '1'; v.jh_d := Jq_Data; v.jh_new := jq_new;
+      elsif v.jh2_v = '0' then
+        v.jh2_v := '1'; v.jh2_d := Jq_Data; v.jh2_new := jq_new;
+      elsif v.jh3_v = '0' then
+        v.jh3_v := '1'; v.jh3_d := Jq_Data; v.jh3_new := jq_new;
+      else
+        v.jh4_v := '1'; v.jh4_d := Jq_Data; v.jh4_new := jq_new;
+      end if;
     end if;
     jq_pop_i <= jq_take;
     jc := jc_r;
-    if Jq_PushJoin = '1' then
+    if pj_r = '1' then
       jc := jc + 1;
     end if;
     if tkj_r = '1' then
@@ -1293,31 +1312,33 @@ begin
     tkj_n <= jq_take and not jq_new;
     jc_n <= jc;
     jz_n <= '1' when jc = 0 else '0';
-    -- the finished queue's head and the entry behind it: the head is refilled from the second when
-    -- that holds one, else from the queue; the second from the queue behind a valid head
-    fq_take := '0';
+    -- the finished queue's head and the two entries behind it, as for the join queue: the queue is
+    -- read when the last entry was empty at the clock's start (the thesis timing build: the head only)
     if r.fh_v = '0' or fpop = '1' then
-      if r.fh2_v = '1' then
-        v.fh_v := '1'; v.fh_l := r.fh2_l; v.fh_end := r.fh2_end;
-        v.fh2_v := '0';
-      else
-        v.fh_v := Fq_Valid;
-        v.fh_l := Fq_Label;
-        v.fh_end := '0';
-        if Fq_Label = 0 then
-          v.fh_end := '1';
-        end if;
+      v.fh_v := r.fh2_v; v.fh_l := r.fh2_l; v.fh_end := r.fh2_end;
+      v.fh2_v := r.fh3_v; v.fh2_l := r.fh3_l; v.fh2_end := r.fh3_end;
+      v.fh3_v := '0';
+    end if;
+    fq_end := '0';
+    if Fq_Label = 0 then
+      fq_end := '1';
+    end if;
+    fq_take := '0';
+    if STREAM_C then
+      if r.fh3_v = '0' then
         fq_take := Fq_Valid;
       end if;
-    end if;
-    if STREAM_C and fq_take = '0' and v.fh_v = '1' and v.fh2_v = '0' then
-      v.fh2_v := Fq_Valid;
-      v.fh2_l := Fq_Label;
-      v.fh2_end := '0';
-      if Fq_Label = 0 then
-        v.fh2_end := '1';
-      end if;
+    elsif r.fh_v = '0' or fpop = '1' then
       fq_take := Fq_Valid;
+    end if;
+    if fq_take = '1' then
+      if v.fh_v = '0' then
+        v.fh_v := '1'; v.fh_l := Fq_Label; v.fh_end := fq_end;
+      elsif v.fh2_v = '0' then
+        v.fh2_v := '1'; v.fh2_l := Fq_Label; v.fh2_end := fq_end;
+      else
+        v.fh3_v := '1'; v.fh3_l := Fq_Label; v.fh3_end := fq_end;
+      end if;
     end if;
     fq_pop_i <= fq_take;
     cmd_i <= cmd;
@@ -1356,7 +1377,7 @@ begin
       fwd_r <= fwd_n;
       ra_r <= lt(aa_i);
       jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
-      jc_r <= jc_n; jz_r <= jz_n; tkj_r <= tkj_n;
+      jc_r <= jc_n; jz_r <= jz_n; tkj_r <= tkj_n; pj_r <= Jq_PushJoin;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -1384,7 +1405,7 @@ begin
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         jh_ok_r <= '0'; fh_ok_r <= '0';
-        jc_r <= (others => '0'); jz_r <= '1'; tkj_r <= '0';
+        jc_r <= (others => '0'); jz_r <= '1'; tkj_r <= '0'; pj_r <= '0';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
       end if;
