@@ -26,7 +26,17 @@
 -- works on registers only (the block RAM's clock-to-output time would otherwise
 -- start the slowest path). Without it, a word is used in the clock after its
 -- read, as in the thesis: a slower clock, but fewer clocks per operation.
--- Doc: docs/pl/core.md
+-- With DS_RD_REG_G, three kinds of chains overlap the next operation's reads with
+-- the current one (issue 28): one-label finishes streamed one a clock (the next
+-- finished label's word read beside the last one's), singletons joined into the
+-- set of the join before one a clock (fastJoin: the set's master and first child
+-- held in registers until fastFlush), and, with ONE_COPY_G, finished children of
+-- the master of the removal before removed without reading the master (its word
+-- kept while no write reaches it), two clocks a child in list order from the
+-- tail. Look-ahead registers of four join-queue and three finished-queue entries
+-- supply the labels to read; a chain decides on flags registered beside the
+-- read registers, and anything else goes the general way.
+-- Doc: docs/pl/core.md, docs/pl/equivalence.md (section 6)
 library ieee;
 use ieee.std_logic_1164.all;
 use ieee.numeric_std.all;
