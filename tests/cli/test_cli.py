@@ -148,3 +148,14 @@ def test_demo_with_a_camera_whose_window_cannot_be_set(tmp_path):
 def test_one_copy_with_the_thesis_timing_is_a_usage_error(cmd, tmp_path):
     res = CliRunner().invoke(main, [*cmd, "--no-ds-rd-reg", "--one-copy"])
     assert res.exit_code == 2 and "--one-copy needs --ds-rd-reg" in res.output
+
+
+@pytest.mark.parametrize("extra, hblank", [([], 18), (["--one-copy"], 18), (["--two-copies"], 52)],
+                         ids=["default", "one-copy", "two-copies"])
+def test_stress_guarantee_takes_the_build_s_own_blanking(extra, hblank):
+    # 126 wide (42 beats): the default build's guarantee is ceil(0.15 * 42 / 0.85) + 10 = 18 clocks, the
+    # two-copy build's 55 % idle, ceil(0.55 * 42 / 0.45) = 52 (docs/pl/core.md, "Throughput")
+    res = CliRunner().invoke(main, ["stress", "--width", "126", "--height", "16", "--family", "bricks",
+                                    "--guarantee", *extra])
+    assert res.exit_code == 0, res.output
+    assert f"{hblank} clocks of line blanking" in res.output, res.output

@@ -240,7 +240,8 @@ def stress_cmd(width, height, families, engine, back_to_back, find_idle, labels,
         raise click.UsageError("--guarantee, --zedboard and --hblank exclude each other")
     if one_copy and not ds_rd_reg:
         raise click.UsageError("--one-copy needs --ds-rd-reg (the thesis timing builds two copies)")
-    hb = guarantee_hblank(width, one_copy) if guarantee else board_hblank(width) if zedboard else (hblank or 1)
+    hb = (guarantee_hblank(width, one_copy is not False) if guarantee else board_hblank(width) if zedboard
+          else (hblank or 1))  # (one_copy None: the default build, one copy)
     rows = run_stress(width, height, list(families or FAMILIES), engine, alone=not back_to_back, labels=labels,
                       join_depth=join_depth, ds_rd_reg=ds_rd_reg, hblank=hb, one_copy=one_copy)
     b = bounds(width)
