@@ -163,6 +163,12 @@ architecture rtl of bt_linked_labels is
     return mk(nxt, prv, mst, fin, (SW_C - 1 downto 0 => '0'));
   end function;
 
+  -- the word of a new subset of one label
+  function subset1(l : label_t) return word_t is
+  begin
+    return mk((others => '0'), (others => '0'), l, '0', to_unsigned(1, SW_C));
+  end function;
+
   type reg_t is record
     state      : ll_state_t;
     ja, jb, f  : label_t;
@@ -455,7 +461,7 @@ begin
           -- a new label is in no subset yet: no other access of this clock can touch it
           if awe = '0' then
             aa := na; awe := '1';
-            aw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            aw := subset1(na);
             v.state := IDLE_S;
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
@@ -466,7 +472,7 @@ begin
             end if;
           elsif bwe = '0' then
             ba := na; bwe := '1';
-            bw := mk((others => '0'), (others => '0'), na, '0', to_unsigned(1, SW_C));
+            bw := subset1(na);
             v.state := IDLE_S;
           end if;
         elsif free and awe = '0' and bwe = '0' then
@@ -525,6 +531,14 @@ begin
     procedure wr_b(addr : label_t; w : word_t) is
     begin
       ba := addr; bwe := '1'; bw := w;
+    end procedure;
+
+    -- the notice at the join queue's head: its new subset written through port B, the entry taken
+    procedure notice_b is
+    begin
+      jpop := '1';
+      wr_b(resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16),
+           subset1(resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16)));
     end procedure;
 
     procedure command(c : mcmd_t; l : label_t) is
@@ -616,7 +630,7 @@ begin
       -- ---------------------------------------------------------- union of subsets
     elsif r.state = CHECK_JOIN_S then
         if r.jb = 0 then
-          wr_a(r.ja, mk((others => '0'), (others => '0'), r.ja, '0', to_unsigned(1, SW_C)));  -- a new subset of one label
+          wr_a(r.ja, subset1(r.ja));  -- a new subset of one label
           dispatch;
         else
           rd_a(r.ja);
@@ -973,11 +987,8 @@ begin
                 aa := r.fh2_l;   -- the head of the next clock
                 v.sp := '1';
               end if;
-              if jq_v = '1' then  -- a notice (no join waits: joins go first), written through port B
-                jpop := '1';
-                nn := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-                ba := nn; bwe := '1';
-                bw := mk((others => '0'), (others => '0'), nn, '0', to_unsigned(1, SW_C));
+              if jq_v = '1' then  -- a notice (no join waits: joins go first)
+                notice_b;
               end if;
             else
               dispatch;
@@ -1008,11 +1019,8 @@ begin
           v.pb := '1';
           v.state := CLOSE_GAP_S;
           if jq_v = '1' and r.jh_new = '1' and join_free = '1' then
-            -- a notice waits and no join behind it: written now through port B (no access this clock)
-            jpop := '1';
-            nn := resize(unsigned(jq_d(16 + LW_C - 1 downto 16)), 16);
-            ba := nn; bwe := '1';
-            bw := mk((others => '0'), (others => '0'), nn, '0', to_unsigned(1, SW_C));
+            -- a notice waits and no join behind it: written now (no access this clock)
+            notice_b;
           end if;
         elsif FASTREM_C and emv_eff = '1' and mm = '1' and (r.fm = '1' or m_acc0_r = '0')
               and not (r.fm = '1' and pm = '1' and lst = '1') then
