@@ -150,12 +150,13 @@ def test_one_copy_with_the_thesis_timing_is_a_usage_error(cmd, tmp_path):
     assert res.exit_code == 2 and "--one-copy needs --ds-rd-reg" in res.output
 
 
-@pytest.mark.parametrize("extra, hblank", [([], 18), (["--one-copy"], 18), (["--two-copies"], 52)],
+@pytest.mark.parametrize("width, extra, hblank", [(96, [], 8), (96, ["--one-copy"], 8), (96, ["--two-copies"], 40)],
                          ids=["default", "one-copy", "two-copies"])
-def test_stress_guarantee_takes_the_build_s_own_blanking(extra, hblank):
-    # 126 wide (42 beats): the default build's guarantee is ceil(0.15 * 42 / 0.85) + 10 = 18 clocks, the
-    # two-copy build's 55 % idle, ceil(0.55 * 42 / 0.45) = 52 (docs/pl/core.md, "Throughput")
-    res = CliRunner().invoke(main, ["stress", "--width", "126", "--height", "16", "--family", "bricks",
+def test_stress_guarantee_takes_the_build_s_own_blanking(width, extra, hblank):
+    # 96 wide (32 beats): the default build's guarantee is max(ceil(0.15 * 32 / 0.85), 8) = max(6, 8) = 8
+    # clocks (its per-row need at narrow rows; from 126 wide on the ZedBoard's 15 % alone); the two-copy
+    # build's 55 % idle, ceil(0.55 * 32 / 0.45) = 40 (docs/pl/core.md, "Throughput")
+    res = CliRunner().invoke(main, ["stress", "--width", str(width), "--height", "16", "--family", "bricks",
                                     "--guarantee", *extra])
     assert res.exit_code == 0, res.output
     assert f"{hblank} clocks of line blanking" in res.output, res.output

@@ -8,10 +8,10 @@ entity's own checks on the pool and the queue run beside. Mutations of the held 
 write-back, no drop on free, a read of it while an ADD's sum is formed, an ADD's STORE_B step that loads
 nothing) each fail here."""
 import re
-import subprocess
 
 import pytest
-from blobtrack.workspace import ROOT
+
+from tests.rtl import ghdl_tb
 
 FILES = ["pl/rtl/core/bt_core_pkg.vhd", "pl/rtl/common/bt_fifo.vhd", "pl/rtl/common/bt_ram_tdp.vhd",
          "pl/rtl/core/bt_merge_deferred.vhd", "pl/sim/bt_tb_merge_deferred.vhd"]
@@ -19,20 +19,11 @@ FILES = ["pl/rtl/core/bt_core_pkg.vhd", "pl/rtl/common/bt_fifo.vhd", "pl/rtl/com
 
 @pytest.fixture(scope="module")
 def tb(tmp_path_factory):
-    d = tmp_path_factory.mktemp("merge_deferred")
-    for f in FILES:
-        subprocess.run(["ghdl", "-a", "--std=08", f"--workdir={d}", str(ROOT / f)], check=True, cwd=d)
-    subprocess.run(["ghdl", "-e", "--std=08", f"--workdir={d}", "bt_tb_merge_deferred"], check=True, cwd=d)
-    return d
+    return ghdl_tb.build(tmp_path_factory.mktemp("merge_deferred"), FILES, "bt_tb_merge_deferred")
 
 
 def _run(d, **generics) -> str:
-    args = [f"-g{k.upper()}={v}" for k, v in generics.items()]
-    res = subprocess.run(["ghdl", "-r", "--std=08", f"--workdir={d}", "bt_tb_merge_deferred", *args],
-                         capture_output=True, text=True, cwd=d, check=False)
-    out = res.stdout + res.stderr
-    assert res.returncode == 0, out[-3000:]
-    return out
+    return ghdl_tb.run(d, "bt_tb_merge_deferred", **generics)
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3, 4])

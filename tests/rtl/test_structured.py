@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: MIT
 """Structured worst cases (blobtrack.verify.stress, issues 15 and 28) on the default build (one copy of the
 feature record), sized by the worst-case bounds: at full load every frame is exact or flagged, never silently
-wrong, and every family but the stack of one-row combs at pitch 3 is exact; a comb's bar is served at one join
-a clock (docs/pl/core.md: its queue holds only what waits for the chain's start); at the ZedBoard's timing
-(15 % idle) every family is exact at 1023 wide; and the throughput guarantee (15 % idle and 10 clocks a row):
-every family exact, within the bounds, and 12 % idle clocks are not enough for the one-row stack."""
+wrong, and every family but the stack of one-row combs at pitch 3 is exact (it needs 4 clocks of blanking a
+row at 1023 wide, 8 at 126); a comb's bar is served at one join a clock (docs/pl/core.md: its queue holds only
+what waits for the chain's start); the throughput guarantee, from 126 wide on the ZedBoard's timing (15 %
+idle, 61 clocks at 1023 wide, 8 at 126): every family exact and within the bounds, on the netlist at 1023
+wide and with every assertion at 126; and less blanking than the one-row stack's need is not enough."""
 import math
 
 import pytest
@@ -16,7 +17,8 @@ from blobtrack.verify.stress import FAMILIES, board_hblank, guarantee_hblank, ru
 CHAIN_START = 8
 # the dot fields since the fifteenth session (streamed one-label finishes; they needed 32 % and 9 % idle)
 SERVED_AT_FULL_LOAD = ("comb", "bricks", "zigzag", "ladder", "spiral", "text", "dots_above_bar")
-# every stack but the one-row teeth at pitch 3 (13 % idle at 1023 wide) since the fifteenth session
+# every stack but the one-row teeth at pitch 3 (13 % idle at 1023 wide after the fifteenth session, 4 clocks
+# of blanking a row, 1.2 %, after the sixteenth)
 STACKS_AT_FULL_LOAD = ("stacked t1 p6", "stacked t2 p3", "stacked t2 p6", "stacked t8 p3", "stacked t8 p6")
 
 
@@ -37,12 +39,16 @@ def test_every_family_at_1023_wide_at_full_load_is_exact_or_flagged_on_the_netli
             assert r["join"] <= CHAIN_START < math.ceil(1023 / pitch), r
             assert r["join"] <= join_bound(1023) and r["labels"] <= labels_bound(1023)
     by = {r["image"]: r for r in rows}
-    assert by["stacked t1 p3"]["flagged"]  # needs 13 % idle clocks
+    assert by["stacked t1 p3"]["flagged"]  # needs 4 clocks of blanking a row
 
 
-def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
+def test_the_throughput_guarantee_is_the_zedboard_timing_and_holds_on_every_family_at_1023_wide():
+    """Issue 28's first step: 15 % idle clocks, 61 clocks of blanking at 1023 wide (an 85 MHz camera into the
+    100 MHz core). Before the fifteenth session the one-row and two-row stacks (69, 59, 43, 22 % idle needed)
+    and the pitch-3 dot field (32 %) were flagged here; until the sixteenth the guarantee added 10 clocks a
+    row (71 at 1023 wide)."""
     hb = guarantee_hblank(1023)
-    assert hb == 71  # 15 % of the clocks idle (ceil(0.15 * 341 / 0.85) = 61) and 10 clocks a row
+    assert hb == board_hblank(1023) == 61  # ceil(0.15 * 341 / 0.85)
     rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
@@ -50,21 +56,12 @@ def test_the_throughput_guarantee_holds_on_every_family_at_1023_wide():
         assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
 
 
-def test_at_the_zedboard_timing_every_family_is_exact():
-    """Issue 28's first step: 15 % idle clocks, 61 clocks of blanking at 1023 wide (an 85 MHz camera into the
-    100 MHz core), without the guarantee's 10 clocks a row. Before the fifteenth session the one-row and
-    two-row stacks (69, 59, 43, 22 % idle needed) and the pitch-3 dot field (32 %) were flagged here."""
-    hb = board_hblank(1023)
-    assert hb == 61  # ceil(0.15 * 341 / 0.85)
-    rows = run_stress(1023, 96, list(FAMILIES), "verilator", hblank=hb)
-    for r in rows:
-        assert r["exact"] and not r["flagged"], r
-        assert r["labels"] <= labels_bound(1023) and r["join"] <= join_bound(1023), r
-
-
-def test_less_idle_than_the_guarantee_is_not_enough_for_its_worst_family():
-    rows = run_stress(1023, 192, ["stacked_combs"], "verilator", hblank=45)  # 12 % idle: the stack needs 51
-    assert any(r["flagged"] for r in rows if r["image"] == "stacked t1 p3")
+@pytest.mark.parametrize("w, hblank", [(126, 6), (1023, 2)])
+def test_less_blanking_than_the_one_row_stack_needs_is_not_enough(w, hblank):
+    # the stack of one-row combs at pitch 3 needs 8 clocks of blanking a row at 126 wide, 4 at 1023 (the
+    # equivalence unit's work a row, whatever the width, beyond the 3 clocks a tooth of the stream)
+    rows = run_stress(w, 96, ["stacked_combs"], "verilator", hblank=hblank)
+    assert [r["image"] for r in rows if r["flagged"]] == ["stacked t1 p3"]
     assert all(r["exact"] or r["flagged"] for r in rows)
 
 
@@ -87,7 +84,9 @@ def test_streamed_finishes_serve_the_dot_fields_at_full_load_with_every_assertio
 
 
 def test_the_rtl_with_its_assertions_meets_the_guarantee_at_126_wide():
-    rows = run_stress(126, 40, ["stacked_combs", "dots_above_bar", "comb"], "ghdl", hblank=guarantee_hblank(126))
+    hb = guarantee_hblank(126)
+    assert hb == board_hblank(126) == 8  # ceil(0.15 * 42 / 0.85): the ZedBoard's timing (16 clocks before)
+    rows = run_stress(126, 48, list(FAMILIES), "ghdl", hblank=hb)
     for r in rows:
         assert r["exact"] and not r["flagged"], r
         assert r["labels"] <= labels_bound(126) and r["join"] <= join_bound(126), r

@@ -116,12 +116,13 @@ FAMILIES: dict[str, Callable[[int, int], list[tuple[str, np.ndarray]]]] = {
 # clocks idle, ceil(0.15 B / 0.85) clocks of blanking after a row of B beats (61 at 1023 wide).
 BOARD_IDLE = 0.15
 # The throughput guarantee (docs/pl/core.md, "Throughput"): every image is exact when each row of B beats
-# is followed by at least ceil(B * IDLE / (1 - IDLE)) + EXTRA clocks of blanking: the ZedBoard's 15 % and 10
-# clocks a row for what the equivalence unit spends per row whatever the width (its chains' starts). The
-# stack of one-row combs at pitch 3 sets it (measured: 16, 18, 29, 51, 95 clocks at 126, 252, 504, 1023,
-# 2046 wide). At 504 wide and more the ZedBoard's timing alone suffices (tested at 1023 wide).
+# is followed by at least max(ceil(B * IDLE / (1 - IDLE)), MIN_ROW) clocks of blanking: the ZedBoard's 15 %
+# and, at narrow rows, what the equivalence unit spends per row whatever the width (the chains' starts).
+# The stack of one-row combs at pitch 3 sets it: since the sixteenth session it needs 8, 7, 7, 8, 8, 7, 6,
+# 4, 4 clocks at 48, 63, 96, 126, 189, 252, 504, 1023, 2046 wide (before: 16, 18, 29, 51, 95 at 126 ...
+# 2046), so from 126 wide on the ZedBoard's timing alone is the guarantee (tested at 126 and 1023 wide).
 GUARANTEE_IDLE = BOARD_IDLE
-GUARANTEE_EXTRA = 10
+GUARANTEE_MIN_ROW = 8
 # The two-copy build (ONE_COPY_G = false) removes a finished child in four clocks, not two (its merge needs
 # STORE_B first): its own guarantee, a fraction of idle clocks (the one-row stack needs 48 % at 1023 wide)
 TWO_COPY_IDLE = 0.55
@@ -139,7 +140,7 @@ def guarantee_hblank(width: int, one_copy: bool = True) -> int:
     default build (one copy of the feature record) or the two-copy build."""
     if not one_copy:
         return idle_hblank(width, TWO_COPY_IDLE)
-    return idle_hblank(width, GUARANTEE_IDLE) + GUARANTEE_EXTRA
+    return max(idle_hblank(width, GUARANTEE_IDLE), GUARANTEE_MIN_ROW)
 
 
 def board_hblank(width: int) -> int:
@@ -227,8 +228,8 @@ def idle_needed(img: np.ndarray, engine: str = "verilator", limit: int = 4096, l
 @click.option("--hblank", type=click.IntRange(1), default=None,
               help="Clocks of line blanking (default 1: full load).")
 @click.option("--guarantee", is_flag=True,
-              help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle and "
-                   f"{GUARANTEE_EXTRA} clocks a row; {TWO_COPY_IDLE:.0%} idle with --two-copies).")
+              help=f"Line blanking of the throughput guarantee ({GUARANTEE_IDLE:.0%} of the clocks idle, at "
+                   f"least {GUARANTEE_MIN_ROW} clocks a row; {TWO_COPY_IDLE:.0%} idle with --two-copies).")
 @click.option("--zedboard", is_flag=True,
               help=f"Line blanking of the ZedBoard's timing ({BOARD_IDLE:.0%} of the clocks idle: an 85 MHz "
                    "camera into the 100 MHz core).")

@@ -42,7 +42,9 @@ begin
   assert DEPTH_G < 65535 report "bt_fifo: DEPTH_G must be below 65535" severity failure;
 
   level_i <= mem_count + 1 when out_v = '1' else mem_count;
-  full_i  <= '1' when level_i >= DEPTH_G else '0';
+  -- level_i >= DEPTH_G without the adder (the count's next value depends on push: one carry chain, not
+  -- three, on the count's own loop)
+  full_i  <= '1' when mem_count >= DEPTH_G or (mem_count = DEPTH_G - 1 and out_v = '1') else '0';
   push    <= In_Push and not full_i;
   pop     <= Out_Pop and out_v;
   load    <= '1' when (out_v = '0' or pop = '1') and mem_count > 0 else '0';
@@ -64,12 +66,15 @@ begin
   begin
     if rising_edge(Clk) then
       cnt := mem_count;
+      if push = '1' and load = '0' then
+        cnt := mem_count + 1;
+      elsif push = '0' and load = '1' then
+        cnt := mem_count - 1;
+      end if;
       if push = '1' then
-        cnt := cnt + 1;
         if wr_ptr = DEPTH_G - 1 then wr_ptr <= 0; else wr_ptr <= wr_ptr + 1; end if;
       end if;
       if load = '1' then
-        cnt := cnt - 1;
         if rd_ptr = DEPTH_G - 1 then rd_ptr <= 0; else rd_ptr <= rd_ptr + 1; end if;
         out_v  <= '1';
       elsif pop = '1' then

@@ -199,7 +199,7 @@ begin
     generic map (LABELS_G => LABELS_G, DS_RD_REG_G => DS_RD_REG_G, MONITOR_G => MONITOR_G,
                  ONE_COPY_G => ONE_COPY_G)
     port map (Clk => Clk, Rst => Rst, Jq_Valid => jq_valid, Jq_Data => jq_dout, Jq_Pop => jq_pop,
-              Jq_PushJoin => jq_push_join, Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
+              Jq_PushJoin => jq_push_join, Fq_Push => fq_push, Fq_Valid => fq_valid, Fq_Label => fq_head, Fq_Pop => fq_pop,
               Pool_Valid => pool_valid, Pool_Label => pool_label, Pool_Pop => pool_pop, Pool_InUse => pool_inuse,
               Mc_Cmd => mc_cmd, Mc_Label => mc_label, Mc_Rel => mc_rel, Mc_RelLabel => mc_rellabel,
               Mc_Ready => mc_ready, Ret_Push => ret_push, Ret_Label => ret_label,

@@ -249,7 +249,7 @@ package body bt_core_pkg is
 
   function cmdq_depth(max_w : positive) return positive is
   begin
-    return 2 ** bits_for(maximum(runs_bound(max_w), 63));  -- at least 64: room for an operation and more
+    return 2 ** bits_for(maximum(runs_bound(max_w), 127));  -- at least 128 (see below)
   end function;
 
   function bits_for_u(n : unsigned) return natural is

@@ -15,7 +15,11 @@
 -- It drives bt_merge_features / bt_merge_deferred
 -- (store to buffer A/B, merge, send out) so that features are only ever merged
 -- between two finished labels, into the master, and returns labels to the
--- free-label pool. Join-queue entries take priority over finished labels.
+-- free-label pool. Joins take priority over finished labels; a finished label may go
+-- before new-label notices at the join queue's head (beside them, through the other port)
+-- unless a join queued before its finish still waits: such a join may name it (the unit
+-- counts the joins queued before the last finished-queue push and marks those in its head
+-- registers; Fq_Push, fin_go).
 -- The free-label pool is a counter of never-used labels plus a queue of
 -- returned ones, so the start-up state takes one clock instead of one per label;
 -- its head waits in a register for the first pass. The heads of the join queue
@@ -62,6 +66,10 @@ entity bt_linked_labels is
     -- joins in the queue, so that a notice is written beside a finished label only when no join waits
     -- behind it (a join queued before a label finished must be carried out before its finish)
     Jq_PushJoin : in std_logic;
+    -- a label is pushed into the finished queue in this clock: the joins queued before it (counted
+    -- then) are the only ones that may name a finished label in the queue; a finished label may go
+    -- before the joins queued after the last such push (fin_ok)
+    Fq_Push    : in  std_logic;
     -- finished queue: a finished label, or 0 for a frame's end marker
     Fq_Valid   : in  std_logic;
     Fq_Label   : in  label_t;
@@ -218,6 +226,9 @@ architecture rtl of bt_linked_labels is
     jh4_v      : std_logic;   -- a fourth, so that the queue is read whenever it was not full
     jh4_d      : std_logic_vector(31 downto 0);
     jh4_new    : std_logic;
+    -- a join in a head register queued before the last finished-queue push (it may name a finished
+    -- label: no finished label goes before it)
+    jh_b, jh2_b, jh3_b, jh4_b : std_logic;
     -- a chain of singletons joined into one set (fastJoin): the set's master and its word, its first
     -- child and that child's next element; in the chain the master's and the first child's words are
     -- held here and written when the chain ends (hd)
@@ -252,6 +263,7 @@ architecture rtl of bt_linked_labels is
     fh3_end => '0', sp => '0',
     st_def => '0', jh2_v => '0', jh2_d => (others => '0'), jh2_new => '0', jh3_v => '0',
     jh3_d => (others => '0'), jh3_new => '0', jh4_v => '0', jh4_d => (others => '0'), jh4_new => '0',
+    jh_b => '0', jh2_b => '0', jh3_b => '0', jh4_b => '0',
     hj => '0', hm => (others => '0'),
     hc => (others => '0'), hcn => (others => '0'), hw => WORD_NONE_C, hd => '0', sj => "00",
     sp2 => '0', pb => '0', nd => '0', enk => '0', emv => '0', ef_pm => '0', ef_mm => '0', ef_l0 => '0',
@@ -326,6 +338,17 @@ architecture rtl of bt_linked_labels is
   signal pj_r : std_logic := '0';  -- Jq_PushJoin, registered (a join that matters is a row older)
   signal jz_r, jz_n : std_logic := '1';
   signal tkj_r, tkj_n : std_logic := '0';  -- a join left the queue for the head registers
+  -- the joins in the join queue queued before the last finished-queue push (pb: that count is 0),
+  -- and Fq_Push registered; fin_ok: neither the queue nor a head register holds such a join
+  signal pc_r, pc_n : unsigned(LW_C + 1 downto 0) := (others => '0');
+  signal pz_r, pz_n : std_logic := '1';
+  signal pf_r : std_logic := '0';
+  -- a marked join in a head register (a mark on a notice or an empty entry means nothing: the marks are
+  -- set without looking at the entries, which keeps the join queue's block-RAM output off their logic),
+  -- or a join there in the clock after a finished-queue push (its marks reach the registers then):
+  -- registered from the registers, so a clock late, which the count covers (a join taken from the
+  -- queue is counted until the clock after the one it reaches a head register in)
+  signal ab_r, ab_n : std_logic := '0';
   function wait_flag return std_logic is
   begin
     if DS_RD_REG_G then
@@ -401,6 +424,7 @@ begin
     variable ret      : std_logic;
     variable jpop, fpop, disp : std_logic;
     variable jq_v, fq_v : std_logic;
+    variable jb : std_logic;
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
     variable hold : std_logic;
@@ -418,6 +442,10 @@ begin
     variable nb2 : label_t;
     variable jc : unsigned(LW_C + 1 downto 0);
     variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
+    -- a finished label may start (or a stream of them go on) now: no join that may name it waits,
+    -- and the join queue's head is no join (joins go first)
+    variable fin_go : std_logic;
+    variable pc : unsigned(LW_C + 1 downto 0);
     variable cont : std_logic;
     variable emv_eff : std_logic;
     variable enw : word_t;
@@ -466,8 +494,7 @@ begin
             -- with no further join-queue entry waiting, port B starts a finished label in the same
             -- clock (a field of dots: a new label and a finished one every two clocks); a finished
             -- label has no join left in the queue, and the new one is not it (it was in the pool)
-            if Jq_Valid = '0' and r.jh2_v = '0' and r.jh3_v = '0' and r.jh4_v = '0' and fq_v = '1' and r.fh_end = '0'
-               and bwe = '0' then
+            if fin_go = '1' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               start_finished(true);
             end if;
           elsif bwe = '0' then
@@ -571,6 +598,10 @@ begin
     if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1')
        and (r.jh3_v = '0' or r.jh3_new = '1') and (r.jh4_v = '0' or r.jh4_new = '1') then
       join_free := '1';
+    end if;
+    fin_go := '0';
+    if pz_r = '1' and ab_r = '0' and (r.jh_v = '0' or r.jh_new = '1') then
+      fin_go := '1';
     end if;
     hold := '0';
     e1 := unpack(a_w);
@@ -973,7 +1004,7 @@ begin
             command(MC_SEND_S, r.f);       -- a region of one label: done
             free_label(r.f);
             v.st_def := '0';
-            if STREAM_C and r.sp = '1' and fq_v = '1' and join_free = '1' then
+            if STREAM_C and r.sp = '1' and fq_v = '1' and fin_go = '1' then
               -- the head's word was read in the last clock (it reaches the read register now): it
               -- is checked in the next clock, without a wait; a SEND writes no word, so that word is
               -- current (a new label's notice below is another label: it came from the pool)
@@ -1018,7 +1049,7 @@ begin
           command(MC_STORE_A_S, r.f);
           v.pb := '1';
           v.state := CLOSE_GAP_S;
-          if jq_v = '1' and r.jh_new = '1' and join_free = '1' then
+          if jq_v = '1' and r.jh_new = '1' then
             -- a notice waits and no join behind it: written now (no access this clock)
             notice_b;
           end if;
@@ -1107,7 +1138,7 @@ begin
           -- (every child of the chain has that next element), or back by checkFinished
           cont := '0';
           if (r.fm = '1' or (ACC_C and m_acc0_r = '0')) and ACC_C and r.prv_is_m = '0'
-             and (jq_v = '0' or (FASTREM_C and join_free = '1')) and fq_v = '1'
+             and (jq_v = '0' or (FASTREM_C and fin_go = '1')) and fq_v = '1'
              and same_lab(fq_l, r.ef.prv) = '1' then
             cont := '1';
           end if;
@@ -1154,7 +1185,7 @@ begin
                 rd_b_early(r.fh2_l);
                 v.sp2 := '1';
               end if;
-            elsif FASTREM_C and r.sp = '1' and fq_v = '1' and (jq_v = '0' or join_free = '1')
+            elsif FASTREM_C and r.sp = '1' and fq_v = '1' and (jq_v = '0' or fin_go = '1')
                   and same_lab(fq_l, r.ef.prv) = '0' then
               -- the head's word was read in the wait clock (checkFinished with a known master)
               disp := '1';
@@ -1291,10 +1322,10 @@ begin
     -- or empty, the head moves up; the queue is read when the last entry was empty at the clock's
     -- start (so that its pop depends on no decision of this clock), into the first empty entry
     if r.jh_v = '0' or jpop = '1' then
-      v.jh_v := r.jh2_v; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new;
-      v.jh2_v := r.jh3_v; v.jh2_d := r.jh3_d; v.jh2_new := r.jh3_new;
-      v.jh3_v := r.jh4_v; v.jh3_d := r.jh4_d; v.jh3_new := r.jh4_new;
-      v.jh4_v := '0';
+      v.jh_v := r.jh2_v; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new; v.jh_b := r.jh2_b;
+      v.jh2_v := r.jh3_v; v.jh2_d := r.jh3_d; v.jh2_new := r.jh3_new; v.jh2_b := r.jh3_b;
+      v.jh3_v := r.jh4_v; v.jh3_d := r.jh4_d; v.jh3_new := r.jh4_new; v.jh3_b := r.jh4_b;
+      v.jh4_v := '0'; v.jh4_b := '0';
     end if;
     jq_new := '0';
     if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
@@ -1309,15 +1340,23 @@ begin
       jq_take := Jq_Valid;
     end if;
     if jq_take = '1' then
+      -- an entry taken while the queue still counts joins queued before the last finished-queue push
+      -- may be one of them (they are the oldest; pz_r lags, so this may mark a later one: only slower)
+      jb := not pz_r;
       if v.jh_v = '0' then
-        v.jh_v := '1'; v.jh_d := Jq_Data; v.jh_new := jq_new;
+        v.jh_v := '1'; v.jh_d := Jq_Data; v.jh_new := jq_new; v.jh_b := jb;
       elsif v.jh2_v = '0' then
-        v.jh2_v := '1'; v.jh2_d := Jq_Data; v.jh2_new := jq_new;
+        v.jh2_v := '1'; v.jh2_d := Jq_Data; v.jh2_new := jq_new; v.jh2_b := jb;
       elsif v.jh3_v = '0' then
-        v.jh3_v := '1'; v.jh3_d := Jq_Data; v.jh3_new := jq_new;
+        v.jh3_v := '1'; v.jh3_d := Jq_Data; v.jh3_new := jq_new; v.jh3_b := jb;
       else
-        v.jh4_v := '1'; v.jh4_d := Jq_Data; v.jh4_new := jq_new;
+        v.jh4_v := '1'; v.jh4_d := Jq_Data; v.jh4_new := jq_new; v.jh4_b := jb;
       end if;
+    end if;
+    if pf_r = '1' then
+      -- a label was pushed into the finished queue in the last clock: every join in the head
+      -- registers and in the queue was queued before it
+      v.jh_b := '1'; v.jh2_b := '1'; v.jh3_b := '1'; v.jh4_b := '1';
     end if;
     jq_pop_i <= jq_take;
     jc := jc_r;
@@ -1330,6 +1369,19 @@ begin
     tkj_n <= jq_take and not jq_new;
     jc_n <= jc;
     jz_n <= '1' when jc = 0 else '0';
+    -- the joins queued before the last finished-queue push: all joins counted then (the ones pushed
+    -- in the clock of that push included), less each one taken since
+    pc := pc_r;
+    if tkj_r = '1' and pz_r = '0' then
+      pc := pc - 1;
+    end if;
+    if pf_r = '1' then
+      pc := jc;
+    end if;
+    pc_n <= pc;
+    pz_n <= '1' when pc = 0 else '0';
+    ab_n <= ((r.jh_b or pf_r) and r.jh_v and not r.jh_new) or ((r.jh2_b or pf_r) and r.jh2_v and not r.jh2_new)
+            or ((r.jh3_b or pf_r) and r.jh3_v and not r.jh3_new) or ((r.jh4_b or pf_r) and r.jh4_v and not r.jh4_new);
     -- the finished queue's head and the two entries behind it, as for the join queue: the queue is
     -- read when the last entry was empty at the clock's start (the thesis timing build: the head only)
     if r.fh_v = '0' or fpop = '1' then
@@ -1396,6 +1448,7 @@ begin
       ra_r <= lt(aa_i);
       jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
       jc_r <= jc_n; jz_r <= jz_n; tkj_r <= tkj_n; pj_r <= Jq_PushJoin;
+      pc_r <= pc_n; pz_r <= pz_n; pf_r <= Fq_Push; ab_r <= ab_n;
       if q_hold = '0' then
         a_q <= a_rd;
         b_q <= b_rd;
@@ -1424,6 +1477,7 @@ begin
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         jh_ok_r <= '0'; fh_ok_r <= '0';
         jc_r <= (others => '0'); jz_r <= '1'; tkj_r <= '0'; pj_r <= '0';
+        pc_r <= (others => '0'); pz_r <= '1'; pf_r <= '0'; ab_r <= '0';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
       end if;
