@@ -333,12 +333,11 @@ architecture rtl of bt_linked_labels is
   -- ONE_COPY_G: the queue heads, valid and the command queue with room (registered: Mc_Ready stays
   -- off the dispatch's paths)
   signal jh_ok_r, jh_ok_n, fh_ok_r, fh_ok_n : std_logic := '0';
-  -- the joins in the join queue (pushed, not yet in the head registers), and that count is 0
+  -- the joins in the join queue (pushed, not yet in the head registers): what pc_r is set to
   signal jc_r, jc_n : unsigned(LW_C + 1 downto 0) := (others => '0');
   signal pj_r : std_logic := '0';  -- Jq_PushJoin, registered (a join that matters is a row older)
-  signal jz_r, jz_n : std_logic := '1';
   signal tkj_r, tkj_n : std_logic := '0';  -- a join left the queue for the head registers
-  -- the joins in the join queue queued before the last finished-queue push (pb: that count is 0),
+  -- the joins in the join queue queued before the last finished-queue push (pz: that count is 0),
   -- and Fq_Push registered; fin_ok: neither the queue nor a head register holds such a join
   signal pc_r, pc_n : unsigned(LW_C + 1 downto 0) := (others => '0');
   signal pz_r, pz_n : std_logic := '1';
@@ -441,7 +440,6 @@ begin
     variable fj_ok, fj_same : std_logic;
     variable nb2 : label_t;
     variable jc : unsigned(LW_C + 1 downto 0);
-    variable join_free : std_logic;  -- no join waits in the join queue (notices only, or nothing)
     -- a finished label may start (or a stream of them go on) now: no join that may name it waits,
     -- and the join queue's head is no join (joins go first)
     variable fin_go : std_logic;
@@ -594,11 +592,6 @@ begin
     cmd := MC_NONE_S; cmd_lab := (others => '0');
     rel := '0'; rel_lab := (others => '0');
     jpop := '0'; fpop := '0'; disp := '0';
-    join_free := '0';
-    if jz_r = '1' and (r.jh_v = '0' or r.jh_new = '1') and (r.jh2_v = '0' or r.jh2_new = '1')
-       and (r.jh3_v = '0' or r.jh3_new = '1') and (r.jh4_v = '0' or r.jh4_new = '1') then
-      join_free := '1';
-    end if;
     fin_go := '0';
     if pz_r = '1' and ab_r = '0' and (r.jh_v = '0' or r.jh_new = '1') then
       fin_go := '1';
@@ -1368,7 +1361,6 @@ begin
     end if;
     tkj_n <= jq_take and not jq_new;
     jc_n <= jc;
-    jz_n <= '1' when jc = 0 else '0';
     -- the joins queued before the last finished-queue push: all joins counted then (the ones pushed
     -- in the clock of that push included), less each one taken since
     pc := pc_r;
@@ -1447,7 +1439,7 @@ begin
       fwd_r <= fwd_n;
       ra_r <= lt(aa_i);
       jh_ok_r <= jh_ok_n; fh_ok_r <= fh_ok_n;
-      jc_r <= jc_n; jz_r <= jz_n; tkj_r <= tkj_n; pj_r <= Jq_PushJoin;
+      jc_r <= jc_n; tkj_r <= tkj_n; pj_r <= Jq_PushJoin;
       pc_r <= pc_n; pz_r <= pz_n; pf_r <= Fq_Push; ab_r <= ab_n;
       if q_hold = '0' then
         a_q <= a_rd;
@@ -1476,7 +1468,7 @@ begin
         r <= REG_INIT_C;
         acc_pend_r <= '0'; acc_send_r <= '0'; m_acc0_r <= '1'; fwd_r <= '0';
         jh_ok_r <= '0'; fh_ok_r <= '0';
-        jc_r <= (others => '0'); jz_r <= '1'; tkj_r <= '0'; pj_r <= '0';
+        jc_r <= (others => '0'); tkj_r <= '0'; pj_r <= '0';
         pc_r <= (others => '0'); pz_r <= '1'; pf_r <= '0'; ab_r <= '0';
         mc_cmd_r <= MC_NONE_S;
         mc_rel_r <= '0';
