@@ -63,12 +63,11 @@ entity bt_linked_labels is
     Jq_Data    : in  std_logic_vector(31 downto 0);
     Jq_Pop     : out std_logic;
     -- a join (b /= 0, not a notice) is pushed into the join queue in this clock: the unit counts the
-    -- joins in the queue, so that a notice is written beside a finished label only when no join waits
-    -- behind it (a join queued before a label finished must be carried out before its finish)
+    -- joins in the queue (a join queued before a label finished must be carried out before its finish)
     Jq_PushJoin : in std_logic;
     -- a label is pushed into the finished queue in this clock: the joins queued before it (counted
     -- then) are the only ones that may name a finished label in the queue; a finished label may go
-    -- before the joins queued after the last such push (fin_ok)
+    -- before the joins queued after the last such push (fin_go)
     Fq_Push    : in  std_logic;
     -- finished queue: a finished label, or 0 for a frame's end marker
     Fq_Valid   : in  std_logic;
@@ -338,15 +337,16 @@ architecture rtl of bt_linked_labels is
   signal pj_r : std_logic := '0';  -- Jq_PushJoin, registered (a join that matters is a row older)
   signal tkj_r, tkj_n : std_logic := '0';  -- a join left the queue for the head registers
   -- the joins in the join queue queued before the last finished-queue push (pz: that count is 0),
-  -- and Fq_Push registered; fin_ok: neither the queue nor a head register holds such a join
+  -- and Fq_Push registered (fin_go: neither the queue nor a head register holds such a join)
   signal pc_r, pc_n : unsigned(LW_C + 1 downto 0) := (others => '0');
   signal pz_r, pz_n : std_logic := '1';
   signal pf_r : std_logic := '0';
   -- a marked join in a head register (a mark on a notice or an empty entry means nothing: the marks are
   -- set without looking at the entries, which keeps the join queue's block-RAM output off their logic),
   -- or a join there in the clock after a finished-queue push (its marks reach the registers then):
-  -- registered from the registers, so a clock late, which the count covers (a join taken from the
-  -- queue is counted until the clock after the one it reaches a head register in)
+  -- registered from the registers, so a clock late: a join taken from the queue is counted until the
+  -- clock after the one it reaches a head register in, and a finished label starts two clocks after
+  -- its push at the earliest (the queue, then the head register), when the marks of its push are in
   signal ab_r, ab_n : std_logic := '0';
   function wait_flag return std_logic is
   begin
@@ -489,9 +489,9 @@ begin
             aa := na; awe := '1';
             aw := subset1(na);
             v.state := IDLE_S;
-            -- with no further join-queue entry waiting, port B starts a finished label in the same
-            -- clock (a field of dots: a new label and a finished one every two clocks); a finished
-            -- label has no join left in the queue, and the new one is not it (it was in the pool)
+            -- unless a join queued before its finish waits, port B starts a finished label in the
+            -- same clock (a field of dots: a new label and a finished one every two clocks; a row of
+            -- teeth beside the removals of the row before); the new label is not it (it was in the pool)
             if fin_go = '1' and fq_v = '1' and r.fh_end = '0' and bwe = '0' then
               start_finished(true);
             end if;
@@ -1043,7 +1043,8 @@ begin
           v.pb := '1';
           v.state := CLOSE_GAP_S;
           if jq_v = '1' and r.jh_new = '1' then
-            -- a notice waits and no join behind it: written now (no access this clock)
+            -- a notice waits: written now (no access this clock; it names a new label, which no
+            -- operation in flight touches)
             notice_b;
           end if;
         elsif FASTREM_C and emv_eff = '1' and mm = '1' and (r.fm = '1' or m_acc0_r = '0')
