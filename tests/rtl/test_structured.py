@@ -122,3 +122,18 @@ def test_the_throughput_guarantee_on_the_noise_and_ellipse_campaign(tmp_path):
     for c in rep["classes"]:
         assert c["mismatches"] == 0 and c["overflows"] == 0, c
         assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c
+
+
+@pytest.mark.campaign
+def test_the_noise_and_ellipse_campaign_at_the_guarantee_s_blanking(tmp_path):
+    # the same 15 % of idle clocks as line blanking after each row (the guarantee's own form) instead of
+    # stalls spread over the row
+    from blobtrack.rtl.ghdl import CameraTiming
+    from blobtrack.verify.campaign import run_campaign
+
+    for i, (w, h) in enumerate([(126, 128), (1023, 1024), (2046, 2048)]):
+        rep = run_campaign(10, [(w, h)], 5 if i == 0 else 0, 0, tmp_path / str(w), 1,
+                           CameraTiming(hblank=guarantee_hblank(w), seed=5))
+        for c in rep["classes"]:
+            assert c["mismatches"] == 0 and c["overflows"] == 0, c
+            assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c
