@@ -73,8 +73,8 @@ package bt_core_pkg is
   function labels_for(max_w : positive) return positive;
   function join_for(max_w : positive) return positive;
   -- the one-copy build's command queue (bt_merge_deferred): a row's runs, rounded up to a power of
-  -- two, at least 64 (only a row without free clocks for the merge side fills it; a queue with fewer
-  -- than 32 free entries holds operations back)
+  -- two, at least 128 (a row without free clocks for the merge side fills it, a row of teeth beside the
+  -- removals of the row before; a queue with fewer than 32 free entries holds operations back)
   function cmdq_depth(max_w : positive) return positive;
 
   function feat_widths(max_w, max_h : positive; en : feat_enable_t) return feat_widths_t;
@@ -249,7 +249,7 @@ package body bt_core_pkg is
 
   function cmdq_depth(max_w : positive) return positive is
   begin
-    return 2 ** bits_for(maximum(runs_bound(max_w), 127));  -- at least 128 (see below)
+    return 2 ** bits_for(maximum(runs_bound(max_w), 127));  -- at least 128 (above; docs/pl/core.md)
   end function;
 
   function bits_for_u(n : unsigned) return natural is
