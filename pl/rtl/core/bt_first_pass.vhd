@@ -79,6 +79,14 @@ architecture rtl of bt_first_pass is
                                   (others => '0'), (others => '0'), '0', ENTRY_NONE_C, '0', 0,
                                   SLOT_NONE_C, ENTRY_NONE_C, '0');
   signal r, rin : reg_t := REG_INIT_C;
+  -- a label's source in the label logic: the group to the left, groups g-1, g and g+1 of the row above
+  constant SRC_PL_C : natural := 0;
+  constant SRC_WP_C : natural := 1;
+  constant SRC_WC_C : natural := 2;
+  constant SRC_NX_C : natural := 3;
+  constant SRC_NONE_C : natural := 4;
+  type src_eq_t is array (0 to 4, 0 to 4) of boolean;
+  type src_zero_t is array (0 to 4) of boolean;
   signal jq_room_r : std_logic := '1';  -- the join queue has room for a push in the next clock
 
   function push_bit(p : std_logic) return natural is
@@ -124,6 +132,10 @@ begin
     variable new_ok    : boolean;
     variable lc_e      : entry_t;
     variable pop       : std_logic;
+    -- the sources of lab and partner, their labels' compares, and which are 0 (SRC_NONE_C: lab is 0)
+    variable ls, ps    : natural range 0 to 4;
+    variable eq        : src_eq_t;
+    variable zr        : src_zero_t;
   begin
     v := r;
     s := r.q_slot;
@@ -140,6 +152,27 @@ begin
       v.w_cur  := nxt;
       v.pl     := ENTRY_NONE_C;
     end if;
+
+    -- the label logic's compares (partner = lab, partner = 0, lab = 0) on its sources' registers
+    eq(SRC_PL_C, SRC_WC_C) := r.pl.lab = r.w_cur.lab;
+    eq(SRC_PL_C, SRC_NX_C) := r.pl.lab = nxt.lab;
+    eq(SRC_WP_C, SRC_WC_C) := r.w_prev.lab = r.w_cur.lab;
+    eq(SRC_WP_C, SRC_NX_C) := r.w_prev.lab = nxt.lab;
+    eq(SRC_WC_C, SRC_NX_C) := r.w_cur.lab = nxt.lab;
+    eq(SRC_PL_C, SRC_WP_C) := r.pl.lab = r.w_prev.lab;
+    zr(SRC_PL_C) := r.pl.lab = 0;
+    zr(SRC_WP_C) := r.w_prev.lab = 0;
+    zr(SRC_WC_C) := r.w_cur.lab = 0;
+    zr(SRC_NX_C) := nxt.lab = 0;
+    zr(SRC_NONE_C) := true;  -- (no source: the label is 0)
+    for i in 0 to 4 loop
+      eq(i, i) := true;
+      eq(i, SRC_NONE_C) := zr(i);
+      for j in 0 to i - 1 loop
+        eq(i, j) := eq(j, i);
+      end loop;
+    end loop;
+    ls := SRC_NONE_C; ps := SRC_NONE_C;
 
     -- room in the join queue for a push in the next clock, from a register (the level compare would
     -- otherwise sit in front of the label logic): computed a clock ahead from the level then and that
@@ -174,34 +207,50 @@ begin
         end if;
         has_partner := false;
         partner := (others => '0');
+        -- where lab and partner come from (the registers of the row above, or of the group to the
+        -- left): the test whether they differ is made on compares of those registers, in parallel
+        -- with the choice, not on the chosen labels (the choice is the label logic's slowest part)
+        ls := SRC_NONE_C; ps := SRC_NONE_C;
         if pl_touch = '1' then
-          lab := r.pl.lab;
+          lab := r.pl.lab; ls := SRC_PL_C;
           -- the row above at positions -1 and 0 was already seen by the group to the left
           if t(1) = '0' and (tl(2) = '1' or tl(3) = '1') then
-            partner := r.w_cur.lab; has_partner := true;
+            partner := r.w_cur.lab; has_partner := true; ps := SRC_WC_C;
           elsif tl(4) = '1' and not (t(1) = '1' and t(2) = '1' and t(3) = '1') then
-            partner := nxt.lab; has_partner := true;
+            partner := nxt.lab; has_partner := true; ps := SRC_NX_C;
           end if;
         else
           -- leftmost and rightmost touching labels above
           for k in 3 downto -1 loop
             if tl(k + 1) = '1' then
-              if k = -1 then tlab := r.w_prev.lab; elsif k = 3 then tlab := nxt.lab; else tlab := r.w_cur.lab; end if;
+              if k = -1 then
+                tlab := r.w_prev.lab; ls := SRC_WP_C;
+              elsif k = 3 then
+                tlab := nxt.lab; ls := SRC_NX_C;
+              else
+                tlab := r.w_cur.lab; ls := SRC_WC_C;
+              end if;
               lab := tlab;
             end if;
           end loop;
           for k in -1 to 3 loop
             if tl(k + 1) = '1' then
-              if k = -1 then tlab := r.w_prev.lab; elsif k = 3 then tlab := nxt.lab; else tlab := r.w_cur.lab; end if;
+              if k = -1 then
+                tlab := r.w_prev.lab; ps := SRC_WP_C;
+              elsif k = 3 then
+                tlab := nxt.lab; ps := SRC_NX_C;
+              else
+                tlab := r.w_cur.lab; ps := SRC_WC_C;
+              end if;
               partner := tlab; has_partner := true;
             end if;
           end loop;
         end if;
-        if has_partner and (partner = lab or partner = 0 or lab = 0) then
+        if has_partner and (eq(ls, ps) or zr(ps) or zr(ls)) then
           has_partner := false;
         end if;
 
-        if lab = 0 and tl = "00000" and pl_touch = '0' then
+        if tl = "00000" and pl_touch = '0' then  -- (lab is 0 then)
           -- a new region starts here
           new_ok := room and Pool_Valid = '1';
           if new_ok then

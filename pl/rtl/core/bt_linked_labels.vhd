@@ -297,6 +297,52 @@ architecture rtl of bt_linked_labels is
     return t;
   end function;
 
+  -- a queue's look-ahead registers (the join queue's four, the finished queue's three and an unused
+  -- fourth), as the refill sees them: valid, the entry (a finished label in the low 16 bits), its
+  -- notice / end-marker bit, its mark (the join queue's: queued before the last finished-queue push)
+  type la_entry_t is record
+    v : std_logic;
+    d : std_logic_vector(31 downto 0);
+    z : std_logic;
+    b : std_logic;
+  end record;
+  constant LA_NONE_C : la_entry_t := ('0', (others => '0'), '0', '0');
+  type la_regs_t is array (0 to 3) of la_entry_t;
+
+  -- the look-ahead registers 0 to last after a clock: moved up by sh entries (0 or 1: the head was
+  -- taken or empty; the last one then empty, its entry kept), the entry read from the queue (t, when
+  -- t.v) in the first empty one, every mark set when mark = '1' (a label was pushed into the finished
+  -- queue in the last clock: every join then was queued before it). The join queue and the finished
+  -- queue (last = 3, 2) share it: one refill rule, and the caller forms both outcomes of sh from the
+  -- registers and chooses by the pop last (timing)
+  function la_refill(q : la_regs_t; last : natural range 0 to 3; sh : natural range 0 to 1; t : la_entry_t;
+                     mark : std_logic) return la_regs_t is
+    variable n : la_regs_t := q;
+    variable put : boolean := t.v = '1';
+  begin
+    for i in 0 to 3 loop
+      if i <= last then
+        if i + sh <= last then
+          n(i) := q(i + sh);
+        else
+          n(i).v := '0'; n(i).b := '0';
+        end if;
+        if put and n(i).v = '0' then
+          n(i) := t; put := false;
+        end if;
+      end if;
+    end loop;
+    if put then
+      n(last) := t;  -- (never: the queue is read only when the last entry was empty at the clock's start)
+    end if;
+    if mark = '1' then
+      for i in 0 to 3 loop
+        n(i).b := '1';
+      end loop;
+    end if;
+    return n;
+  end function;
+
   signal r, rin : reg_t := REG_INIT_C;
   signal a_q, b_q : std_logic_vector(DW_C - 1 downto 0) := (others => '0');  -- registered read words
   signal a_w, b_w : std_logic_vector(DW_C - 1 downto 0);                      -- the words the states see
@@ -423,7 +469,6 @@ begin
     variable ret      : std_logic;
     variable jpop, fpop, disp : std_logic;
     variable jq_v, fq_v : std_logic;
-    variable jb : std_logic;
     variable jq_d : std_logic_vector(31 downto 0);
     variable fq_l : label_t;
     variable hold : std_logic;
@@ -449,6 +494,10 @@ begin
     variable enw : word_t;
     variable pm, mm, lst : std_logic;
     variable nn : label_t;  -- a join-queue entry's first label (a notice's new label)
+    variable jsh, fsh : boolean;  -- the join / finished queue's head moves up (taken or empty)
+    variable jt, ft : la_entry_t;  -- the entry read from the queue in this clock (its v: taken)
+    variable jn : la_regs_t;  -- the look-ahead registers' next contents (the finished queue's: three)
+    variable fn : la_regs_t;
 
     -- the next operation; when this clock leaves a RAM port free (and is no MERGE, which keeps the
     -- next clock free of reading commands), its first step happens right here: a new label's subset
@@ -1314,13 +1363,10 @@ begin
     fq_pop_i <= '0';
     -- the join queue's head and the three entries behind it (valid entries from the head on): taken
     -- or empty, the head moves up; the queue is read when the last entry was empty at the clock's
-    -- start (so that its pop depends on no decision of this clock), into the first empty entry
-    if r.jh_v = '0' or jpop = '1' then
-      v.jh_v := r.jh2_v; v.jh_d := r.jh2_d; v.jh_new := r.jh2_new; v.jh_b := r.jh2_b;
-      v.jh2_v := r.jh3_v; v.jh2_d := r.jh3_d; v.jh2_new := r.jh3_new; v.jh2_b := r.jh3_b;
-      v.jh3_v := r.jh4_v; v.jh3_d := r.jh4_d; v.jh3_new := r.jh4_new; v.jh3_b := r.jh4_b;
-      v.jh4_v := '0'; v.jh4_b := '0';
-    end if;
+    -- start (so that its pop depends on no decision of this clock), into the first empty entry.
+    -- Both outcomes (moved up or not) are formed from the registers and chosen by jsh last: the pop
+    -- comes out of the clock's whole decision, and the refill's own choices do not follow it (timing)
+    jsh := r.jh_v = '0' or jpop = '1';
     jq_new := '0';
     if unsigned(Jq_Data(LW_C - 1 downto 0)) = 0 then
       jq_new := '1';
@@ -1330,28 +1376,23 @@ begin
       if r.jh4_v = '0' then
         jq_take := Jq_Valid;
       end if;
-    elsif r.jh_v = '0' or jpop = '1' then
+    elsif jsh then
       jq_take := Jq_Valid;
     end if;
-    if jq_take = '1' then
-      -- an entry taken while the queue still counts joins queued before the last finished-queue push
-      -- may be one of them (they are the oldest; pz_r lags, so this may mark a later one: only slower)
-      jb := not pz_r;
-      if v.jh_v = '0' then
-        v.jh_v := '1'; v.jh_d := Jq_Data; v.jh_new := jq_new; v.jh_b := jb;
-      elsif v.jh2_v = '0' then
-        v.jh2_v := '1'; v.jh2_d := Jq_Data; v.jh2_new := jq_new; v.jh2_b := jb;
-      elsif v.jh3_v = '0' then
-        v.jh3_v := '1'; v.jh3_d := Jq_Data; v.jh3_new := jq_new; v.jh3_b := jb;
-      else
-        v.jh4_v := '1'; v.jh4_d := Jq_Data; v.jh4_new := jq_new; v.jh4_b := jb;
-      end if;
+    -- an entry taken while the queue still counts joins queued before the last finished-queue push
+    -- may be one of them (they are the oldest; pz_r lags, so this may mark a later one: only slower)
+    jt := (jq_take, Jq_Data, jq_new, not pz_r);
+    jn := ((r.jh_v, r.jh_d, r.jh_new, r.jh_b), (r.jh2_v, r.jh2_d, r.jh2_new, r.jh2_b),
+           (r.jh3_v, r.jh3_d, r.jh3_new, r.jh3_b), (r.jh4_v, r.jh4_d, r.jh4_new, r.jh4_b));
+    if jsh then
+      jn := la_refill(jn, 3, 1, jt, pf_r);
+    else
+      jn := la_refill(jn, 3, 0, jt, pf_r);
     end if;
-    if pf_r = '1' then
-      -- a label was pushed into the finished queue in the last clock: every join in the head
-      -- registers and in the queue was queued before it
-      v.jh_b := '1'; v.jh2_b := '1'; v.jh3_b := '1'; v.jh4_b := '1';
-    end if;
+    v.jh_v := jn(0).v; v.jh_d := jn(0).d; v.jh_new := jn(0).z; v.jh_b := jn(0).b;
+    v.jh2_v := jn(1).v; v.jh2_d := jn(1).d; v.jh2_new := jn(1).z; v.jh2_b := jn(1).b;
+    v.jh3_v := jn(2).v; v.jh3_d := jn(2).d; v.jh3_new := jn(2).z; v.jh3_b := jn(2).b;
+    v.jh4_v := jn(3).v; v.jh4_d := jn(3).d; v.jh4_new := jn(3).z; v.jh4_b := jn(3).b;
     jq_pop_i <= jq_take;
     jc := jc_r;
     if pj_r = '1' then
@@ -1377,11 +1418,7 @@ begin
             or ((r.jh3_b or pf_r) and r.jh3_v and not r.jh3_new) or ((r.jh4_b or pf_r) and r.jh4_v and not r.jh4_new);
     -- the finished queue's head and the two entries behind it, as for the join queue: the queue is
     -- read when the last entry was empty at the clock's start (the thesis timing build: the head only)
-    if r.fh_v = '0' or fpop = '1' then
-      v.fh_v := r.fh2_v; v.fh_l := r.fh2_l; v.fh_end := r.fh2_end;
-      v.fh2_v := r.fh3_v; v.fh2_l := r.fh3_l; v.fh2_end := r.fh3_end;
-      v.fh3_v := '0';
-    end if;
+    fsh := r.fh_v = '0' or fpop = '1';
     fq_end := '0';
     if Fq_Label = 0 then
       fq_end := '1';
@@ -1391,18 +1428,21 @@ begin
       if r.fh3_v = '0' then
         fq_take := Fq_Valid;
       end if;
-    elsif r.fh_v = '0' or fpop = '1' then
+    elsif fsh then
       fq_take := Fq_Valid;
     end if;
-    if fq_take = '1' then
-      if v.fh_v = '0' then
-        v.fh_v := '1'; v.fh_l := Fq_Label; v.fh_end := fq_end;
-      elsif v.fh2_v = '0' then
-        v.fh2_v := '1'; v.fh2_l := Fq_Label; v.fh2_end := fq_end;
-      else
-        v.fh3_v := '1'; v.fh3_l := Fq_Label; v.fh3_end := fq_end;
-      end if;
+    ft := (fq_take, x"0000" & std_logic_vector(Fq_Label), fq_end, '0');
+    fn := ((r.fh_v, x"0000" & std_logic_vector(r.fh_l), r.fh_end, '0'),
+           (r.fh2_v, x"0000" & std_logic_vector(r.fh2_l), r.fh2_end, '0'),
+           (r.fh3_v, x"0000" & std_logic_vector(r.fh3_l), r.fh3_end, '0'), LA_NONE_C);
+    if fsh then
+      fn := la_refill(fn, 2, 1, ft, '0');
+    else
+      fn := la_refill(fn, 2, 0, ft, '0');
     end if;
+    v.fh_v := fn(0).v; v.fh_l := unsigned(fn(0).d(15 downto 0)); v.fh_end := fn(0).z;
+    v.fh2_v := fn(1).v; v.fh2_l := unsigned(fn(1).d(15 downto 0)); v.fh2_end := fn(1).z;
+    v.fh3_v := fn(2).v; v.fh3_l := unsigned(fn(2).d(15 downto 0)); v.fh3_end := fn(2).z;
     fq_pop_i <= fq_take;
     cmd_i <= cmd;
     cmd_lab_i <= cmd_lab;

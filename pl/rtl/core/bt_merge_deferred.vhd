@@ -174,21 +174,24 @@ begin
     variable nv : std_logic;   -- the held record after this clock: valid, label
     variable nl : label_t;
     variable hit : boolean;
+    variable rl_eq, pl_eq : boolean;  -- h_rlab = nl, p_lab = nl
   begin
     if rising_edge(Clk) then
       ready_r <= '1' when q_level < DEPTH_G - ROOM_G else '0';
       -- the held record: a MERGE's result stays in the register (the last one is written back first,
       -- h_wb); a label freed beside a command carried out is not held any more (its record is dead)
-      nv := hd_v; nl := hd_lab;
+      -- (the label compares are made on both candidates for nl, the held label and the head's, and
+      -- chosen with it: go comes late in the clock)
+      nv := hd_v; nl := hd_lab; rl_eq := h_rlab = hd_lab; pl_eq := p_lab = hd_lab;
       if add_p = '1' then
         hd_rec <= merged_v;  -- buffer A plus the held record, copied to buffer B by the ADD (no MERGE now)
       end if;
       if go = '1' and h_merge = '1' then
-        nv := '1'; nl := h_lab;
+        nv := '1'; nl := h_lab; rl_eq := h_rlab = h_lab; pl_eq := p_lab = h_lab;
         hd_rec <= merged_v;
       end if;
       add_p <= go and h_add;
-      if fin = '1' and h_rel = '1' and h_rlab = nl then
+      if fin = '1' and h_rel = '1' and rl_eq then
         nv := '0';
       end if;
       if go = '1' and h_flush = '1' then
@@ -206,7 +209,7 @@ begin
         h_ram   <= nv;
         h_wb    <= nv;
       elsif take = '1' then
-        hit    := nv = '1' and p_lab = nl;
+        hit    := nv = '1' and pl_eq;
         h_v    <= p_v;
         h_cmd  <= p_cmd;
         h_lab  <= p_lab;
