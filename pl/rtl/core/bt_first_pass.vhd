@@ -136,6 +136,7 @@ begin
     variable ls, ps    : natural range 0 to 4;
     variable eq        : src_eq_t;
     variable zr        : src_zero_t;
+    variable same      : boolean;  -- the chosen pair: the same label, or one of them 0
   begin
     v := r;
     s := r.q_slot;
@@ -246,7 +247,17 @@ begin
             end if;
           end loop;
         end if;
-        if has_partner and (eq(ls, ps) or zr(ps) or zr(ls)) then
+        -- (the compare of the chosen pair by constant indices: GHDL 2.0's synthesis gets a variable
+        -- index into a two-dimensional array wrong, docs/synthesis.md)
+        same := false;
+        for i in 0 to 4 loop
+          for j in 0 to 4 loop
+            if ls = i and ps = j then
+              same := eq(i, j) or zr(i) or zr(j);
+            end if;
+          end loop;
+        end loop;
+        if has_partner and same then
           has_partner := false;
         end if;
 
