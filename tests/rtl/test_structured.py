@@ -111,6 +111,13 @@ def test_the_throughput_guarantee_at_2046_wide():
         assert r["labels"] <= labels_bound(2046) and r["join"] <= join_bound(2046), r
 
 
+def assert_campaign_exact_within_bounds(rep: dict) -> None:
+    """Every class of a campaign report exact, without overflow, its peaks inside the bounds."""
+    for c in rep["classes"]:
+        assert c["mismatches"] == 0 and c["overflows"] == 0, c
+        assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c
+
+
 @pytest.mark.campaign
 def test_the_throughput_guarantee_on_the_noise_and_ellipse_campaign(tmp_path):
     from blobtrack.rtl.ghdl import CameraTiming
@@ -119,9 +126,7 @@ def test_the_throughput_guarantee_on_the_noise_and_ellipse_campaign(tmp_path):
 
     rep = run_campaign(10, [(126, 128), (1023, 1024), (2046, 2048)], 5, 0, tmp_path, 1,
                        CameraTiming(stall_prob=GUARANTEE_IDLE, seed=5))
-    for c in rep["classes"]:
-        assert c["mismatches"] == 0 and c["overflows"] == 0, c
-        assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c
+    assert_campaign_exact_within_bounds(rep)
 
 
 @pytest.mark.campaign
@@ -134,6 +139,4 @@ def test_the_noise_and_ellipse_campaign_at_the_guarantee_s_blanking(tmp_path):
     for i, (w, h) in enumerate([(126, 128), (1023, 1024), (2046, 2048)]):
         rep = run_campaign(10, [(w, h)], 5 if i == 0 else 0, 0, tmp_path / str(w), 1,
                            CameraTiming(hblank=guarantee_hblank(w), seed=5))
-        for c in rep["classes"]:
-            assert c["mismatches"] == 0 and c["overflows"] == 0, c
-            assert c["max_labels"] <= labels_bound(c["width"]) and c["max_join_queue"] <= join_bound(c["width"]), c
+        assert_campaign_exact_within_bounds(rep)
